@@ -1,0 +1,61 @@
+// Command line of the E-MPS tool; the ./emps wrapper builds and calls it.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <spdlog/spdlog.h>
+
+#include "app/run.hpp"
+#include "cases/case_file.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"E-MPS particle solver for river hydraulics"};
+    app.require_subcommand(1);
+
+    std::string casePath, outDir;
+    std::vector<std::string> overrides;
+    std::optional<double> endTime;
+    bool resume = false, quiet = false;
+
+    auto* run = app.add_subcommand("run", "run a case");
+    run->add_option("case", casePath, "case file (TOML)")->required();
+    run->add_option("--out", outDir, "output folder (default out/<case name>)");
+    run->add_option("--set", overrides, "override a case entry: dotted.key=value (repeatable)");
+    run->add_option("--end-time", endTime, "simulated time to stop at, s (overrides time.end)");
+    run->add_flag("--resume", resume, "continue from the latest checkpoint in --out");
+    run->add_flag("--quiet", quiet, "no progress line");
+
+    auto* check = app.add_subcommand("check", "validate a case and print resolved and derived values");
+    check->add_option("case", casePath, "case file (TOML)")->required();
+    check->add_option("--set", overrides, "override a case entry: dotted.key=value (repeatable)");
+
+    CLI11_PARSE(app, argc, argv);
+    try {
+        emps::Scene scene = emps::buildScene(emps::loadCaseTable(casePath, overrides));
+        if (check->parsed()) {
+            std::cout << emps::describe(scene);
+            return 0;
+        }
+        if (resume) {
+            spdlog::error("--resume: checkpoint and restart are not implemented yet (issue 6)");
+            return 2;
+        }
+        if (endTime && !(*endTime > 0)) throw emps::CaseError("--end-time must be > 0");
+        emps::RunOptions opt;
+        opt.outDir = outDir.empty() ? "out/" + scene.name : outDir;
+        opt.endTime = endTime;
+        opt.progress = !quiet;
+        spdlog::info("{}: {} particles ({} fluid), output in {}", scene.name, scene.particles.size(),
+                     scene.particles.count(emps::Kind::Fluid), opt.outDir);
+        const auto res = emps::runScene(scene, opt);
+        spdlog::info("{}: {} steps in {:.1f} s, {:.3g} particle-steps/s, status: {}", scene.name,
+                     res.summary["steps"].get<long>(), res.summary["wall_seconds"].get<double>(),
+                     res.summary["particle_steps_per_second"].get<double>(), res.status);
+        return res.status == "ok" ? 0 : 3;
+    } catch (const emps::CaseError& e) {
+        spdlog::error("{}", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+        return 1;
+    }
+}

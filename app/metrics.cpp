@@ -1,0 +1,94 @@
+#include "app/metrics.hpp"
+
+#include <cmath>
+
+namespace emps {
+
+double kineticEnergy(const Particles& p, double particleMass) {
+    double e = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::Fluid) e += 0.5 * particleMass * p.vel[i].squaredNorm();
+    return e;
+}
+
+Metrics::Metrics(const Scene& scene) : scene_(scene) {}
+
+// Bottom pressure of the still tank: the mean pressure of the wall particles
+// of the first layer (centres at z = -d/2) over the middle half of the tank.
+// Averaging over many particles and the whole last half of the run removes the
+// acoustic sloshing of the weakly compressible column.
+double Metrics::bottomProbe(const Solver& s) const {
+    const auto& p = s.particles();
+    const double d = s.params().spacing, w = scene_.tankWidth;
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != Kind::Wall) continue;
+        const Vec& x = p.pos[i];
+        if (std::abs(x[kUp] + 0.5 * d) < 0.25 * d && x[0] > 0.25 * w && x[0] < 0.75 * w) {
+            sum += p.pressure[i];
+            ++n;
+        }
+    }
+    return n ? sum / n : 0.0;
+}
+
+// Bed load per unit bed width (Pa): the vertical force that the fluid's pair
+// terms exert on the particles of the tank bottom (z < 0), divided by the
+// tank width. It is the pressure a load cell under the bed would read, and it
+// is immune to the layer-by-layer pressure oscillation of particles in the
+// first wall row.
+double Metrics::bedLoad(const Solver& s) const {
+    const auto& p = s.particles();
+    const auto& f = s.boundaryForce();
+    if (f.size() != p.size()) return 0.0;
+    double fz = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] != Kind::Fluid && p.pos[i][kUp] < 0.0) fz += f[i][kUp];
+    return -fz / scene_.tankWidth;
+}
+
+// Surge front: the outer edge (centre + d/2) of the fluid particle farthest
+// from the wall behind the column (x = 0).
+double Metrics::front(const Solver& s) const {
+    const auto& p = s.particles();
+    double xmax = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::Fluid) xmax = std::max(xmax, p.pos[i][0]);
+    return xmax + 0.5 * s.params().spacing;
+}
+
+void Metrics::afterStep(const Solver& s) {
+    if (scene_.type == "hydrostatic" && s.time() >= 0.5 * scene_.endTime && s.steps() % 10 == 0) {
+        probeSum_ += bottomProbe(s);
+        loadSum_ += bedLoad(s);
+        ++samples_;
+    }
+}
+
+void Metrics::atOutput(const Solver& s) {
+    const double t = s.time();
+    const double mass = s.params().density * std::pow(s.params().spacing, kDim);
+    series_["kinetic_energy"].push_back({t, kineticEnergy(s.particles(), mass)});
+    if (scene_.type == "hydrostatic") {
+        series_["bottom_pressure"].push_back({t, bedLoad(s)});
+        series_["bottom_pressure_probe"].push_back({t, bottomProbe(s)});
+    }
+    if (scene_.type == "dam_break") series_["front"].push_back({t, front(s)});
+}
+
+void Metrics::finish(nlohmann::json& summary) const {
+    if (scene_.type == "hydrostatic") {
+        const double rho = scene_.fluid.density, g = std::abs(scene_.fluid.gravity[kUp]);
+        summary["bottom_pressure"] = samples_ ? loadSum_ / samples_ : 0.0;
+        summary["bottom_pressure_probe"] = samples_ ? probeSum_ / samples_ : 0.0;
+        summary["bottom_pressure_expected"] = rho * g * scene_.waterDepth;
+        summary["water_depth"] = scene_.waterDepth;
+    }
+    if (scene_.type == "dam_break") {
+        summary["column_width"] = scene_.columnWidth;
+        summary["front"] = series_.count("front") ? series_.at("front") : Series{};
+    }
+}
+
+}  // namespace emps

@@ -1,0 +1,28 @@
+#pragma once
+// Runs a scene: the time loop, output at output times, metrics, faults.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "app/metrics.hpp"
+#include "cases/scene.hpp"
+
+namespace emps {
+
+struct RunOptions {
+    std::string outDir;               // empty: write no files (tests)
+    std::optional<double> endTime;    // overrides time.end
+    bool progress = true;             // progress line with ETA on the terminal
+    bool frames = true;               // particle frames in run.h5 / run.xmf
+};
+
+struct RunResult {
+    std::string status = "ok";        // "ok" or why the run stopped
+    nlohmann::json summary;           // what summary.json holds
+    std::map<std::string, Series> series;
+};
+
+RunResult runScene(Scene& scene, const RunOptions& options);
+
+}  // namespace emps

@@ -1,0 +1,83 @@
+// The drop-jet scene (SPEC.md, paper section 3): an upstream channel whose bed
+// is step_height above the downstream bed, a vertical drop at x = 0, and an
+// outlet at the downstream end held by a sill or by a tailwater-level outlet.
+#include <cmath>
+#include <fmt/format.h>
+
+#include "cases/case_file.hpp"
+#include "cases/scene.hpp"
+
+namespace emps {
+
+namespace {
+Box box2(double x0, double z0, double x1, double z1) {
+    Vec lo = Vec::Zero(), hi = Vec::Zero();
+    lo[0] = x0, lo[kUp] = z0, hi[0] = x1, hi[kUp] = z1;
+    return {lo, hi};
+}
+}  // namespace
+
+void buildDropJet(const CaseReader& in, Scene& s) {
+    Channel& c = s.channel;
+    const double d = s.fluid.spacing;
+    c.upstreamLength = in.positive("channel.upstream_length");
+    c.downstreamLength = in.positive("channel.downstream_length");
+    c.stepHeight = in.nonNegative("channel.step_height");
+    c.wallHeight = in.positive("channel.wall_height");
+    c.inflowDepth = in.positive("inflow.depth");
+    if (in.has("inflow.discharge")) {
+        if (in.has("inflow.velocity")) in.fail("inflow.discharge", "give inflow.velocity or inflow.discharge, not both");
+        c.inflowVelocity = in.positive("inflow.discharge") / c.inflowDepth;
+    } else {
+        c.inflowVelocity = in.positive("inflow.velocity");
+    }
+    c.bufferLayers = static_cast<int>(in.integer("inflow.buffer_layers", 4));
+    if (c.bufferLayers < static_cast<int>(std::ceil(s.fluid.influenceRatio)))
+        in.fail("inflow.buffer_layers", "must cover the influence radius (at least ceil(r_e/d) layers)");
+    if (c.inflowDepth < 2 * d) in.fail("inflow.depth", "must hold at least two particle layers");
+    if (c.stepHeight + c.inflowDepth >= c.wallHeight) in.fail("channel.wall_height", "must exceed step_height + inflow depth");
+
+    c.outlet = in.text("outlet.type");
+    const double initialTailwater = in.nonNegative("outlet.initial_depth", 0.0);
+    c.tailwaterStation = in.number("diagnostics.tailwater_station");
+    c.averageWindow = in.positive("diagnostics.average_window");
+    if (c.tailwaterStation <= 0 || c.tailwaterStation >= c.downstreamLength)
+        in.fail("diagnostics.tailwater_station", "must lie on the downstream bed (0 < x < downstream_length)");
+
+    const double t = 2.0 * std::ceil(s.fluid.influenceRatio) * d;
+    const double xu = -c.upstreamLength, xd = c.downstreamLength;
+    auto& g = s.geometry;
+    g.wallThickness = t;
+    // Named shapes: the raised upstream bed ends in the step face at x = 0.
+    g.solids.push_back({"channel.step", box2(xu - t, -t, 0.0, c.stepHeight)});
+    g.solids.push_back({"channel.bed", box2(0.0, -t, xd, 0.0)});
+    g.solids.push_back({"channel.inlet_wall", box2(xu - t, c.stepHeight, xu, c.wallHeight)});
+    double pondEnd = xd;
+    if (c.outlet == "sill") {
+        c.sillHeight = in.positive("outlet.sill_height");
+        c.sillLength = in.positive("outlet.sill_length");
+        c.sillX = in.number("outlet.sill_x");
+        if (c.sillX <= c.tailwaterStation || c.sillX + c.sillLength >= xd)
+            in.fail("outlet.sill_x", "the sill must lie between the tailwater station and the channel end");
+        g.solids.push_back({"outlet.sill", box2(c.sillX, 0.0, c.sillX + c.sillLength, c.sillHeight)});
+        pondEnd = c.sillX;
+    } else if (c.outlet == "level") {
+        c.targetDepth = in.positive("outlet.target_depth");
+        c.sillLength = in.positive("outlet.sink_length");  // length of the sink zone before the end wall
+        if (c.targetDepth >= c.wallHeight) in.fail("outlet.target_depth", "must be below channel.wall_height");
+        g.solids.push_back({"outlet.end_wall", box2(xd, -t, xd + t, c.wallHeight)});
+        if (xd - c.sillLength <= c.tailwaterStation) in.fail("outlet.sink_length", "reaches the tailwater station");
+        pondEnd = xd - c.sillLength;
+    } else {
+        in.fail("outlet.type", fmt::format("must be \"sill\" or \"level\" (got \"{}\")", c.outlet));
+    }
+    // Open space runs past the channel end, where leaving particles are removed.
+    g.open = box2(xu, 0.0, xd + 4 * d, c.wallHeight);
+    // Initial water: the inflow's depth over the upstream bed and a still pond.
+    g.water.push_back(box2(xu, c.stepHeight, 0.0, c.stepHeight + c.inflowDepth));
+    if (initialTailwater > 0) g.water.push_back(box2(0.0, 0.0, pondEnd, initialTailwater));
+    s.velocityScale = std::sqrt(c.inflowVelocity * c.inflowVelocity +
+                                2.0 * std::abs(s.fluid.gravity[kUp]) * (c.stepHeight + c.inflowDepth));
+}
+
+}  // namespace emps

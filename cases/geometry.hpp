@@ -1,0 +1,33 @@
+#pragma once
+// Scenes are built from named solid shapes (boxes) and water bodies on one
+// lattice with points at (k + 1/2) d, so a solid face at z = 0 lies half a
+// spacing from the nearest wall and fluid particles on either side.
+#include <string>
+#include <vector>
+
+#include "fluid/particles.hpp"
+#include "fluid/solver.hpp"
+
+namespace emps {
+
+struct Shape {
+    std::string name;  // "tank.bottom", "channel.step", "sill", ...
+    Box box;
+};
+
+struct Geometry {
+    std::vector<Shape> solids;
+    Box open;                 // where fluid may be: open space is this minus the solids
+    std::vector<Box> water;   // initial water bodies
+    double wallThickness = 0; // of the shapes the builders make, m
+};
+
+// Solid lattice points within r_e of open space become Wall (they carry a
+// pressure), those within r_e of a Wall become Dummy (they complete its
+// support), the rest are dropped. Water points inside the open space become Fluid.
+Particles buildParticles(const Geometry& g, double spacing, double re);
+bool insideSolid(const Geometry& g, const Vec& p);
+// Bounding box of all particles a geometry can hold (solids and open space).
+Box extent(const Geometry& g);
+
+}  // namespace emps

@@ -1,0 +1,45 @@
+#pragma once
+// Pure formulas of the E-MPS scheme (SPEC.md; Koshizuka & Oka 1996; the
+// source paper's eqs. 3-10). The loops that apply them are in solver.cpp.
+#include <cmath>
+
+namespace emps {
+
+// Gradient weight, paper eq. (5): w_grad(r) = r_e/r - r/r_e for r < r_e, else 0.
+inline double weightGrad(double r, double re) { return r < re ? re / r - r / re : 0.0; }
+
+// Density / Laplacian weight, paper eq. (6): w(r) = r_e/r + r/r_e - 2 for r < r_e, else 0.
+inline double weight(double r, double re) { return r < re ? re / r + r / re - 2.0 : 0.0; }
+
+// Both weights from the squared distance with one square root and one
+// division (the hot loops' form of the two formulas above):
+//   with q = 1/r:  w = r_e q + r^2 q / r_e - 2,  w_grad / r^2 = r_e q^3 - q / r_e.
+// Zero for r >= r_e, like the formulas.
+struct PairWeights {
+    double w;
+    double gradOverR2;
+};
+inline PairWeights pairWeights(double r2, double re, double invRe) {
+    if (!(r2 < re * re)) return {0.0, 0.0};
+    const double q = 1.0 / std::sqrt(r2);
+    return {re * q + r2 * q * invRe - 2.0, re * q * q * q - q * invRe};
+}
+
+// Clamped equation of state, paper eqs. (9)-(10):
+//   rho = rho0 n / n0,  P = c^2 (rho - rho0) if rho > rho0, else 0.
+inline double eosPressure(double n, double n0, double c, double rho0) {
+    const double rho = rho0 * n / n0;
+    return rho > rho0 ? c * c * (rho - rho0) : 0.0;
+}
+
+// Reference values of a full, uncompressed lattice of spacing d (paper eqs. 7-8):
+//   n0_grad = sum_j w_grad(|r_ij|), n0 = sum_j w(|r_ij|),
+//   lambda0 = sum_j |r_ij|^2 w(|r_ij|) / sum_j w(|r_ij|).
+struct Reference {
+    double n0 = 0.0;
+    double n0Grad = 0.0;
+    double lambda0 = 0.0;
+};
+Reference referenceValues(double spacing, double re);
+
+}  // namespace emps

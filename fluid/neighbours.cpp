@@ -1,0 +1,122 @@
+#include "fluid/neighbours.hpp"
+
+#include <algorithm>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace emps {
+
+IVec CellList::cellCoord(const Vec& p) const {
+    IVec c;
+    for (int a = 0; a < kDim; ++a) {
+        const int k = static_cast<int>(std::floor((p[a] - grid.origin[a]) / grid.cell));
+        c[a] = std::clamp(k, 0, grid.cells[a] - 1);
+    }
+    return c;
+}
+
+std::uint32_t CellList::cellIndex(const IVec& c) const {
+    std::uint32_t idx = 0;
+    for (int a = kDim - 1; a >= 0; --a) idx = idx * static_cast<std::uint32_t>(grid.cells[a]) + c[a];
+    return idx;
+}
+
+void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
+    grid = g;
+    const std::size_t nCells = static_cast<std::size_t>(g.cells.prod());
+    const std::size_t n = pos.size();
+    cellOf.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) cellOf[i] = cellIndex(cellCoord(pos[i]));
+    cellStart.assign(nCells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++cellStart[cellOf[i] + 1];
+    for (std::size_t c = 0; c < nCells; ++c) cellStart[c + 1] += cellStart[c];
+    sorted.resize(n);
+    // Serial fill keeps the order within a cell by particle index: deterministic.
+    std::vector<std::uint32_t> cursor(cellStart.begin(), cellStart.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted[cursor[cellOf[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+void CellList::adoptSortedOrder() {
+    for (std::size_t c = 0; c + 1 < cellStart.size(); ++c)
+        for (std::uint32_t s = cellStart[c]; s < cellStart[c + 1]; ++s) cellOf[s] = static_cast<std::uint32_t>(c);
+    for (std::size_t s = 0; s < sorted.size(); ++s) sorted[s] = static_cast<std::uint32_t>(s);
+}
+
+namespace {
+// Calls f(first, last) for the runs of cells around c that are contiguous in
+// cell index: along the first axis the 3 cells c-1, c, c+1 follow each other,
+// so a 3^kDim stencil is 3^(kDim-1) runs of sorted particles.
+template <class F>
+void forEachAdjacentRun(const CellList& cl, const IVec& c, F&& f) {
+    IVec lo = (c.array() - 1).max(0).matrix();
+    IVec hi = (c.array() + 1).min(cl.grid.cells.array() - 1).matrix();
+    const int x0 = lo[0], x1 = hi[0];
+    hi[0] = lo[0];
+    forEachIndex(lo, hi, [&](IVec q) {
+        q[0] = x0;
+        const std::uint32_t first = cl.cellStart[cl.cellIndex(q)];
+        q[0] = x1;
+        f(first, cl.cellStart[cl.cellIndex(q) + 1]);
+    });
+}
+}  // namespace
+
+void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
+                     const std::vector<std::uint8_t>& needs, double radius, NeighbourList& out) {
+    const std::size_t n = pos.size();
+    const double r2 = radius * radius;
+    out.offset.assign(n + 1, 0);
+    int nThreads = 1;
+#ifdef _OPENMP
+    nThreads = omp_get_max_threads();
+#endif
+    // Each thread fills its own contiguous block of rows, then the blocks are
+    // concatenated in thread order: one search pass, deterministic output.
+    auto& local = out.scratch;
+    local.resize(static_cast<std::size_t>(nThreads));
+    std::vector<std::size_t> rowsUsed(static_cast<std::size_t>(nThreads), 0);
+#pragma omp parallel num_threads(nThreads)
+    {
+        int t = 0;
+#ifdef _OPENMP
+        t = omp_get_thread_num();
+#endif
+        auto& buf = local[static_cast<std::size_t>(t)];
+        std::size_t used = 0;  // buf keeps its size between calls: no clearing, no zero-fill
+        const std::size_t chunk = (n + nThreads - 1) / nThreads;
+        const std::size_t begin = std::min(n, chunk * t), end = std::min(n, begin + chunk);
+        for (std::size_t i = begin; i < end; ++i) {
+            const std::size_t before = used;
+            if (needs[i]) {
+                const Vec pi = pos[i];
+                forEachAdjacentRun(cells, cells.cellCoord(pi), [&](std::uint32_t first, std::uint32_t last) {
+                    // Room for every candidate, then a branch-free append: a hit
+                    // rate near 1/3 would mispredict a branch half the time.
+                    if (buf.size() < used + (last - first)) buf.resize(2 * (used + (last - first)));
+                    std::uint32_t* dst = buf.data();
+                    for (std::uint32_t s = first; s < last; ++s) {
+                        const std::uint32_t j = cells.sorted[s];
+                        dst[used] = j;
+                        used += static_cast<std::size_t>((j != i) & ((pos[j] - pi).squaredNorm() < r2));
+                    }
+                });
+            }
+            out.offset[i + 1] = static_cast<std::uint32_t>(used - before);
+        }
+        rowsUsed[static_cast<std::size_t>(t)] = used;
+    }
+    for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+    out.index.resize(out.offset[n]);
+    std::size_t w = 0;
+    for (int t = 0; t < nThreads; ++t) {
+        const auto& buf = local[static_cast<std::size_t>(t)];
+        const std::size_t used = rowsUsed[static_cast<std::size_t>(t)];
+        std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used), out.index.begin() + static_cast<std::ptrdiff_t>(w));
+        w += used;
+    }
+}
+
+}  // namespace emps

@@ -1,0 +1,88 @@
+#pragma once
+// The E-MPS time step (SPEC.md). One place states the order of a step.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fluid/kernels.hpp"
+#include "fluid/neighbours.hpp"
+#include "fluid/particles.hpp"
+
+namespace emps {
+
+struct Box {
+    Vec lo;
+    Vec hi;
+    bool contains(const Vec& p) const { return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all(); }
+};
+
+struct FluidParams {
+    double spacing = 0.0;         // d, m
+    double influenceRatio = 2.1;  // r_e / d
+    double dt = 0.0;              // s
+    double density = 1000.0;      // rho0, kg/m^3
+    double viscosity = 0.0;       // nu, m^2/s
+    double soundSpeed = 0.0;      // c, m/s
+    Vec gravity = Vec::Zero();    // m/s^2
+    // Neighbour radius is r_e (1 + skin): pairs that come into range between
+    // the search at r^n and the density at r* are then never missed.
+    double skin = 0.1;
+    bool boundaryForces = false;  // sum fluid forces on non-fluid particles
+};
+
+// Why a run must stop, found by Solver::check().
+struct Fault {
+    std::string cause;
+    std::size_t particle = 0;
+};
+
+class Solver {
+public:
+    Solver(const FluidParams& params, Particles particles, const Box& domain);
+
+    void step();
+    std::optional<Fault> check() const;
+
+    Particles& particles() { return p_; }
+    const Particles& particles() const { return p_; }
+    const FluidParams& params() const { return prm_; }
+    const Reference& reference() const { return ref_; }
+    double re() const { return re_; }
+    double time() const { return time_; }
+    long steps() const { return steps_; }
+    void setClock(double time, long steps) { time_ = time; steps_ = steps; }
+    // Force (N per unit width in 2D) exerted by the fluid on each non-fluid
+    // particle during the last step; filled only with params.boundaryForces.
+    const std::vector<Vec>& boundaryForce() const { return force_; }
+    // Neighbours of the last step (built at r^n, radius r_e (1 + skin)).
+    const NeighbourList& neighbours() const { return nl_; }
+    long neighbourRebuilds() const { return rebuilds_; }
+
+private:
+    void buildLists();
+    void viscosityAndGravity();
+    double predict();
+    void densityAndPressure();
+    void pressureGradientAndCorrect();
+    void forcesOnBoundary(bool viscousPart);
+
+    FluidParams prm_;
+    Particles p_;
+    Box domain_;
+    Reference ref_;
+    double re_ = 0.0;
+    double time_ = 0.0;
+    long steps_ = 0;
+    long rebuilds_ = 0;
+    Grid grid_;
+    CellList cells_;
+    NeighbourList nl_;
+    std::vector<std::uint8_t> needs_;
+    std::vector<std::uint8_t> wet_;
+    std::vector<double> gradFactor_;
+    std::vector<Vec> acc_;
+    std::vector<Vec> force_;
+    std::vector<std::vector<Vec>> forceScratch_;
+};
+
+}  // namespace emps

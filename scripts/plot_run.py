@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""Plots of a finished run, drawn from its summary.json and run.h5.
+
+Usage: plot_run.py OUTDIR   (writes PNG files into OUTDIR)
+Uses Debian's /usr/bin/python3 with python3-h5py and python3-matplotlib.
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import h5py  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SHARED = os.environ.get("EMPS_SHARED", os.path.join(HERE, "..", "..", "shared"))
+FLUID, WALL, DUMMY, BLOCK, INFLOW = 0, 1, 2, 3, 4
+
+
+def last_frames(h5, fraction):
+    """The frames of the last `fraction` of the run."""
+    names = sorted(h5["frames"].keys())
+    return [h5["frames"][n] for n in names[int(len(names) * (1 - fraction)):]]
+
+
+def snapshot(ax, frame, title):
+    pos, kind, p = frame["position"][:], frame["kind"][:], frame["pressure"][:]
+    solid = kind != FLUID
+    ax.scatter(pos[solid, 0], pos[solid, 1], s=1, c="0.6")
+    sc = ax.scatter(pos[~solid, 0], pos[~solid, 1], s=1, c=p[~solid], cmap="viridis")
+    plt.colorbar(sc, ax=ax, label="pressure (Pa)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    ax.set_title(title)
+
+
+def hydrostatic(out, s, h5):
+    depth, rho_g = s["water_depth"], s["bottom_pressure_expected"] / s["water_depth"]
+    frames = last_frames(h5, 0.5)
+    zs, ps = [], []
+    for fr in frames:
+        pos, kind, p = fr["position"][:], fr["kind"][:], fr["pressure"][:]
+        x0, x1 = pos[kind == WALL, 0].min(), pos[kind == WALL, 0].max()
+        m = (kind == FLUID) & (np.abs(pos[:, 0] - 0.5 * (x0 + x1)) < 0.25 * (x1 - x0))
+        zs.append(pos[m, 1])
+        ps.append(p[m])
+    z, p = np.concatenate(zs), np.concatenate(ps)
+    fig, ax = plt.subplots(figsize=(5, 6))
+    ax.plot(p, z, ".", ms=2, alpha=0.3, label="fluid particles, middle half, last half of run")
+    zz = np.linspace(0, depth, 50)
+    ax.plot(rho_g * (depth - zz), zz, "k-", label=r"$\rho g (H - z)$")
+    ax.plot([s["bottom_pressure"]], [0], "rs", label="bottom pressure (time-averaged, walls)")
+    ax.set_xlabel("pressure (Pa)")
+    ax.set_ylabel("z (m)")
+    ax.legend(fontsize=8)
+    ax.set_title("Still tank: pressure profile")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "pressure_profile.png"), dpi=120)
+
+
+def dam_break(out, s, h5):
+    a = s["column_width"]
+    g = 9.81
+    front = np.array(s["front"])
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.plot(front[:, 0] * np.sqrt(2 * g / a), front[:, 1] / a, "b-", label="E-MPS")
+    ref = os.path.join(SHARED, "data", "martin_moyce_1952_n2.csv")
+    if os.path.exists(ref):
+        d = np.genfromtxt(ref, delimiter=",", comments="#", names=True)
+        ax.plot(d["T"], d["Z"], "ko", label="Martin & Moyce (1952), n$^2$ = 2")
+        ax.fill_between(d["T"], 0.9 * d["Z"], 1.1 * d["Z"], color="0.85", label="±10%")
+    ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
+    ax.set_ylabel(r"$Z = x_{front}/a$")
+    ax.set_xlim(0, 3.5)
+    ax.set_ylim(1, 4.5)
+    ax.legend()
+    ax.set_title("Dam break: surge front")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "front.png"), dpi=120)
+
+
+def main(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    path = os.path.join(out, "run.h5")
+    if not os.path.exists(path):
+        return
+    with h5py.File(path, "r") as h5:
+        names = sorted(h5["frames"].keys())
+        fig, ax = plt.subplots(figsize=(8, 4))
+        snapshot(ax, h5["frames"][names[-1]], f"{s['case']}: t = {h5['frames'][names[-1]].attrs['time'][0]:.3f} s")
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "snapshot.png"), dpi=120)
+        plt.close(fig)
+        scene = s.get("scene")
+        if scene == "hydrostatic":
+            hydrostatic(out, s, h5)
+        elif scene == "dam_break":
+            dam_break(out, s, h5)
+        elif scene == "drop_jet":
+            import plot_drop_jet
+
+            plot_drop_jet.plot(out, s, h5)
+    print(f"plots written to {out}")
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, HERE)
+    main(sys.argv[1])

@@ -1,0 +1,101 @@
+// Bad input gets a clear error naming the key and the line.
+#include <gtest/gtest.h>
+
+#include "cases/case_file.hpp"
+#include "cases/scene.hpp"
+
+using namespace emps;
+
+namespace {
+const char* kTank = R"(name = "t"
+scene = "hydrostatic"
+gravity = [0.0, -9.81]
+[particles]
+spacing = 0.02
+influence_ratio = 2.1
+[time]
+dt = 2.0e-4
+end = 0.1
+output_interval = 0.05
+[fluid]
+density = 1000.0
+viscosity = 1.0e-6
+sound_speed = 15.0
+[tank]
+width = 0.2
+height = 0.2
+[water]
+depth = 0.1
+)";
+
+std::string errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    try {
+        toml::table t = parseCaseText(text);
+        for (const auto& o : overrides) applyOverride(t, o);
+        buildScene(t);
+    } catch (const CaseError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST(CaseFile, ValidCaseBuilds) {
+    EXPECT_EQ(errorOf(kTank), "");
+    const Scene s = buildScene(parseCaseText(kTank));
+    EXPECT_EQ(s.particles.count(Kind::Fluid), 10u * 5u);
+    EXPECT_GT(s.particles.count(Kind::Wall), 0u);
+    EXPECT_GT(s.particles.count(Kind::Dummy), 0u);
+}
+
+TEST(CaseFile, SyntaxErrorNamesLine) {
+    std::string bad = kTank;
+    bad.replace(bad.find("end = 0.1"), 9, "end = = 0.1");
+    EXPECT_NE(errorOf(bad).find("line 9"), std::string::npos) << errorOf(bad);
+}
+
+TEST(CaseFile, UnknownKeyNamesKeyAndLine) {
+    std::string bad = kTank;
+    bad.replace(bad.find("density = 1000.0"), 16, "densty = 1000.0");
+    const std::string e = errorOf(bad);
+    EXPECT_NE(e.find("fluid.densty"), std::string::npos) << e;
+    EXPECT_NE(e.find("line 12"), std::string::npos) << e;
+}
+
+TEST(CaseFile, MissingKeyIsNamed) {
+    std::string bad = kTank;
+    bad.erase(bad.find("sound_speed = 15.0"), 18);
+    EXPECT_NE(errorOf(bad).find("fluid.sound_speed"), std::string::npos);
+}
+
+TEST(CaseFile, RulesAreEnforced) {
+    EXPECT_NE(errorOf(kTank, {"particles.spacing=-0.01"}).find("must be > 0"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"particles.influence_ratio=1.2"}).find("[1.5, 4]"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"time.dt=1e-3"}).find("acoustic CFL"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"water.depth=0.5"}).find("water.depth"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"fluid.viscosity=-1"}).find("fluid.viscosity"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"scene=\"tsunami\""}).find("unknown scene"), std::string::npos);
+}
+
+TEST(CaseFile, OverridesSetNestedKeysAndArrayElements) {
+    toml::table t = parseCaseText(kTank);
+    applyOverride(t, "particles.spacing=0.01");
+    applyOverride(t, "gravity.1=-9.80665");
+    const Scene s = buildScene(t);
+    EXPECT_DOUBLE_EQ(s.fluid.spacing, 0.01);
+    EXPECT_DOUBLE_EQ(s.fluid.gravity[kUp], -9.80665);
+    EXPECT_THROW(applyOverride(t, "gravity.5=1"), CaseError);
+    EXPECT_THROW(applyOverride(t, "novalue"), CaseError);
+    // A key the scene does not know is refused once the case is built.
+    applyOverride(t, "fluid.colour=\"blue\"");
+    EXPECT_THROW(buildScene(t), CaseError);
+}
+
+TEST(CaseFile, MissingFileIsNamed) {
+    try {
+        loadCaseTable("/nonexistent/case.toml");
+        FAIL();
+    } catch (const CaseError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/case.toml"), std::string::npos);
+    }
+}

@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include "fluid/kernels.hpp"
+
+using namespace emps;
+
+TEST(Weights, FormulasAndCutoff) {
+    const double re = 2.1;
+    EXPECT_DOUBLE_EQ(weight(1.0, re), 2.1 + 1.0 / 2.1 - 2.0);
+    EXPECT_DOUBLE_EQ(weightGrad(1.0, re), 2.1 - 1.0 / 2.1);
+    EXPECT_EQ(weight(re, re), 0.0);
+    EXPECT_EQ(weightGrad(re, re), 0.0);
+    EXPECT_EQ(weight(3.0, re), 0.0);
+    // Both weights fall to zero continuously at r_e.
+    EXPECT_NEAR(weight(re * (1 - 1e-9), re), 0.0, 1e-12);
+    EXPECT_NEAR(weightGrad(re * (1 - 1e-9), re), 0.0, 1e-8);
+}
+
+TEST(Reference, MatchesHandCountedLattice2D) {
+    // With r_e = 2.1 d the support holds 4 neighbours at d, 4 at sqrt(2) d and
+    // 4 at 2 d (the next shell, sqrt(5) d = 2.24 d, is outside).
+    const double d = 0.005, re = 2.1 * d;
+    const double r[3] = {d, std::sqrt(2.0) * d, 2.0 * d};
+    double n0 = 0, n0g = 0, r2w = 0;
+    for (double x : r) {
+        n0 += 4 * (re / x + x / re - 2);
+        n0g += 4 * (re / x - x / re);
+        r2w += 4 * x * x * (re / x + x / re - 2);
+    }
+    const Reference ref = referenceValues(d, re);
+    EXPECT_NEAR(ref.n0, n0, 1e-12 * n0);
+    EXPECT_NEAR(ref.n0Grad, n0g, 1e-12 * n0g);
+    EXPECT_NEAR(ref.lambda0, r2w / n0, 1e-12 * ref.lambda0);
+}
+
+TEST(Eos, ClampsBelowReference) {
+    const double n0 = 6.5, c = 15.0, rho0 = 1000.0;
+    EXPECT_EQ(eosPressure(n0, n0, c, rho0), 0.0);
+    EXPECT_EQ(eosPressure(0.9 * n0, n0, c, rho0), 0.0);
+    EXPECT_EQ(eosPressure(0.0, n0, c, rho0), 0.0);
+    // 1% compression: P = c^2 rho0 0.01.
+    EXPECT_NEAR(eosPressure(1.01 * n0, n0, c, rho0), c * c * rho0 * 0.01, 1e-9);
+}
+
+TEST(Weights, PairWeightsAgreeWithFormulas) {
+    const double re = 0.0105;
+    for (double r : {0.001, 0.005, 0.0071, 0.01, 0.0104999, 0.0105, 0.02}) {
+        const PairWeights pw = pairWeights(r * r, re, 1.0 / re);
+        EXPECT_NEAR(pw.w, weight(r, re), 1e-12 * (1 + weight(r, re)));
+        EXPECT_NEAR(pw.gradOverR2, weightGrad(r, re) / (r * r), 1e-9 * (1 + weightGrad(r, re) / (r * r)));
+    }
+}
