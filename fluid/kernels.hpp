@@ -11,18 +11,17 @@ inline double weightGrad(double r, double re) { return r < re ? re / r - r / re 
 // Density / Laplacian weight, paper eq. (6): w(r) = r_e/r + r/r_e - 2 for r < r_e, else 0.
 inline double weight(double r, double re) { return r < re ? re / r + r / re - 2.0 : 0.0; }
 
-// Both weights from the squared distance with one square root and one
-// division (the hot loops' form of the two formulas above):
-//   with q = 1/r:  w = r_e q + r^2 q / r_e - 2,  w_grad / r^2 = r_e q^3 - q / r_e.
-// Zero for r >= r_e, like the formulas.
+// Both weights from the squared distance, for the hot loops: pairs beyond r_e
+// cost no square root. (Measured: the plain formulas beat a form with one
+// reciprocal square root, whose serial dependency chain is longer.)
 struct PairWeights {
-    double w;
-    double gradOverR2;
+    double w;           // w(r)
+    double gradOverR2;  // w_grad(r) / r^2
 };
-inline PairWeights pairWeights(double r2, double re, double invRe) {
+inline PairWeights pairWeights(double r2, double re) {
     if (!(r2 < re * re)) return {0.0, 0.0};
-    const double q = 1.0 / std::sqrt(r2);
-    return {re * q + r2 * q * invRe - 2.0, re * q * q * q - q * invRe};
+    const double r = std::sqrt(r2);
+    return {weight(r, re), weightGrad(r, re) / r2};
 }
 
 // Clamped equation of state, paper eqs. (9)-(10):

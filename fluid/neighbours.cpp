@@ -40,9 +40,13 @@ void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
 }
 
 void CellList::adoptSortedOrder() {
-    for (std::size_t c = 0; c + 1 < cellStart.size(); ++c)
-        for (std::uint32_t s = cellStart[c]; s < cellStart[c + 1]; ++s) cellOf[s] = static_cast<std::uint32_t>(c);
-    for (std::size_t s = 0; s < sorted.size(); ++s) sorted[s] = static_cast<std::uint32_t>(s);
+    const std::size_t nCells = cellStart.size() - 1;
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < nCells; ++c)
+        for (std::uint32_t s = cellStart[c]; s < cellStart[c + 1]; ++s) {
+            cellOf[s] = static_cast<std::uint32_t>(c);
+            sorted[s] = s;
+        }
 }
 
 namespace {
@@ -77,7 +81,6 @@ void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
     // concatenated in thread order: one search pass, deterministic output.
     auto& local = out.scratch;
     local.resize(static_cast<std::size_t>(nThreads));
-    std::vector<std::size_t> rowsUsed(static_cast<std::size_t>(nThreads), 0);
 #pragma omp parallel num_threads(nThreads)
     {
         int t = 0;
@@ -106,16 +109,15 @@ void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
             }
             out.offset[i + 1] = static_cast<std::uint32_t>(used - before);
         }
-        rowsUsed[static_cast<std::size_t>(t)] = used;
-    }
-    for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-    out.index.resize(out.offset[n]);
-    std::size_t w = 0;
-    for (int t = 0; t < nThreads; ++t) {
-        const auto& buf = local[static_cast<std::size_t>(t)];
-        const std::size_t used = rowsUsed[static_cast<std::size_t>(t)];
-        std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used), out.index.begin() + static_cast<std::ptrdiff_t>(w));
-        w += used;
+#pragma omp barrier
+#pragma omp single
+        {
+            for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+            out.index.resize(out.offset[n]);
+        }
+        // Each thread's rows start where its first row's offset says.
+        std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used),
+                  out.index.begin() + static_cast<std::ptrdiff_t>(out.offset[begin]));
     }
 }
 

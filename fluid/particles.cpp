@@ -8,6 +8,7 @@ namespace {
 template <class T>
 void applyOrder(std::vector<T>& field, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
     scratch.resize(order.size());
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = field[order[i]];
     // Copy back rather than swap, so the field keeps its reserved capacity.
     std::copy(scratch.begin(), scratch.end(), field.begin());

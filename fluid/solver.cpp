@@ -69,7 +69,7 @@ void Solver::viscosityAndGravity() {
     for (std::size_t i = 0; i < n; ++i) {
         if (!integrates(p_.kind[i])) continue;
         acc_[i] = prm_.gravity;
-        if (viscous) acc_[i] += prm_.viscosity * laplacianAt(i, p_.pos, p_.vel, nl_, ref_, re_);
+        if (viscous) acc_[i] += prm_.viscosity * laplacianAt(i, p_.pos.data(), p_.vel.data(), nl_, ref_, re_);
     }
 }
 
@@ -97,7 +97,7 @@ void Solver::densityAndPressure() {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         if (!needs_[i]) continue;
-        const double ni = numberDensityAt(i, p_.pos, nl_, re_, gradFactor_);
+        const double ni = numberDensityAt(i, p_.pos.data(), nl_, re_, gradFactor_.data());
         p_.numberDensity[i] = ni;
         p_.pressure[i] = eosPressure(ni, ref_.n0, prm_.soundSpeed, prm_.density);
     }
@@ -113,7 +113,7 @@ void Solver::pressureGradientAndCorrect() {
     {
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
-            if (integrates(p_.kind[i])) acc_[i] = -dt / rho0 * pressureGradientAt(i, p_.pos, p_.pressure, nl_, gradFactor_, ref_);
+            if (integrates(p_.kind[i])) acc_[i] = -dt / rho0 * pressureGradientAt(i, p_.pos.data(), p_.pressure.data(), nl_, gradFactor_.data(), ref_);
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
             if (integrates(p_.kind[i])) {
@@ -189,14 +189,17 @@ void Solver::step() {
 }
 
 std::optional<Fault> Solver::check() const {
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-        const Vec& x = p_.pos[i];
-        if (!x.allFinite() || !p_.vel[i].allFinite())
-            return Fault{fmt::format("non-finite position or velocity of particle {}", p_.id[i]), i};
-        if (!domain_.contains(x))
-            return Fault{fmt::format("particle {} left the domain at ({:.4g}, {:.4g})", p_.id[i], x[0], x[kUp]), i};
-    }
-    return std::nullopt;
+    // The lowest faulty index wins, so the message does not depend on threads.
+    const std::size_t n = p_.size();
+    std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+    for (std::size_t i = 0; i < n; ++i)
+        if (!p_.pos[i].allFinite() || !p_.vel[i].allFinite() || !domain_.contains(p_.pos[i])) bad = std::min(bad, i);
+    if (bad == n) return std::nullopt;
+    const Vec& x = p_.pos[bad];
+    if (!x.allFinite() || !p_.vel[bad].allFinite())
+        return Fault{fmt::format("non-finite position or velocity of particle {}", p_.id[bad]), bad};
+    return Fault{fmt::format("particle {} left the domain at ({:.4g}, {:.4g})", p_.id[bad], x[0], x[kUp]), bad};
 }
 
 }  // namespace emps

@@ -20,6 +20,15 @@ SHARED = os.environ.get("EMPS_SHARED", os.path.join(HERE, "..", "..", "shared"))
 FLUID, WALL, DUMMY, BLOCK, INFLOW = 0, 1, 2, 3, 4
 
 
+def read_csv(path):
+    """A CSV with '#' comment lines and a header row: returns {column: array}."""
+    with open(path) as f:
+        rows = [ln.strip() for ln in f if ln.strip() and not ln.startswith("#")]
+    head = rows[0].split(",")
+    data = np.array([[float(v) for v in r.split(",")] for r in rows[1:]])
+    return {h: data[:, k] for k, h in enumerate(head)}
+
+
 def last_frames(h5, fraction):
     """The frames of the last `fraction` of the run."""
     names = sorted(h5["frames"].keys())
@@ -70,7 +79,7 @@ def dam_break(out, s, h5):
     ax.plot(front[:, 0] * np.sqrt(2 * g / a), front[:, 1] / a, "b-", label="E-MPS")
     ref = os.path.join(SHARED, "data", "martin_moyce_1952_n2.csv")
     if os.path.exists(ref):
-        d = np.genfromtxt(ref, delimiter=",", comments="#", names=True)
+        d = read_csv(ref)
         ax.plot(d["T"], d["Z"], "ko", label="Martin & Moyce (1952), n$^2$ = 2")
         ax.fill_between(d["T"], 0.9 * d["Z"], 1.1 * d["Z"], color="0.85", label="±10%")
     ax.set_xlabel(r"$T = t\sqrt{2g/a}$")

@@ -47,8 +47,8 @@ TEST(Operators, GradientOfLinearPressureIsExact) {
     std::vector<double> P(L.pos.size());
     for (std::size_t i = 0; i < P.size(); ++i) P[i] = 5000.0 + a.dot(L.pos[i]);
     std::vector<double> factor(L.nl.index.size());
-    numberDensityAt(L.centre, L.pos, L.nl, re, factor);
-    const Vec g = pressureGradientAt(L.centre, L.pos, P, L.nl, factor, ref);
+    numberDensityAt(L.centre, L.pos.data(), L.nl, re, factor.data());
+    const Vec g = pressureGradientAt(L.centre, L.pos.data(), P.data(), L.nl, factor.data(), ref);
     EXPECT_NEAR((g - a).norm() / a.norm(), 0.0, 1e-9);
 }
 
@@ -63,7 +63,7 @@ TEST(Operators, LaplacianOfQuadraticVelocityIsExact) {
         u[i][0] = x * x + 3 * z;
         u[i][kUp] = 2 * z * z - x * z;
     }
-    const Vec lap = laplacianAt(L.centre, L.pos, u, L.nl, ref, re);
+    const Vec lap = laplacianAt(L.centre, L.pos.data(), u.data(), L.nl, ref, re);
     EXPECT_NEAR(lap[0], 2.0, 1e-6);
     EXPECT_NEAR(lap[kUp], 4.0, 1e-6);
 }
@@ -73,5 +73,5 @@ TEST(Operators, NumberDensityOfFullLatticeIsReference) {
     Lattice L = makeLattice(d, re, 4);
     const Reference ref = referenceValues(d, re);
     std::vector<double> factor(L.nl.index.size());
-    EXPECT_NEAR(numberDensityAt(L.centre, L.pos, L.nl, re, factor), ref.n0, 1e-12 * ref.n0);
+    EXPECT_NEAR(numberDensityAt(L.centre, L.pos.data(), L.nl, re, factor.data()), ref.n0, 1e-12 * ref.n0);
 }
