@@ -4,7 +4,20 @@ add_executable(unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/nei
 target_link_libraries(unit_tests PRIVATE emps_run GTest::gtest_main)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
-#add_executable(validation_tests validation/hydrostatic_test.cpp validation/dam_break_test.cpp)
-#target_link_libraries(validation_tests PRIVATE emps_run GTest::gtest_main)
-#target_compile_definitions(validation_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-#gtest_discover_tests(validation_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 30)
+# Tests that run cases find them (and ../shared/data) through EMPS_SOURCE_DIR.
+function(emps_case_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE emps_run GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endfunction()
+
+emps_case_test(validation_tests validation/hydrostatic_test.cpp validation/dam_break_test.cpp)
+gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation)
+# Criteria that the physics does not meet today (docs/validation.md). `./emps test`
+# leaves the labels known_discrepancy and long out unless asked: ./emps test -L known_discrepancy
+gtest_discover_tests(validation_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "known:"
+                     PROPERTIES LABELS known_discrepancy)
+
+emps_case_test(regression_tests regression/regression_test.cpp)
+gtest_discover_tests(regression_tests PROPERTIES LABELS regression)

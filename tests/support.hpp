@@ -1,0 +1,34 @@
+#pragma once
+// Helpers shared by the validation and regression tests: run a shipped case
+// through the library (no command line), with overrides.
+#include <string>
+#include <vector>
+
+#include "app/run.hpp"
+#include "cases/case_file.hpp"
+
+namespace emps::cases_test {
+
+inline std::string casePath(const std::string& name) { return std::string(EMPS_SOURCE_DIR) + "/cases/" + name; }
+
+inline RunResult runCase(const std::string& name, const std::vector<std::string>& overrides = {},
+                         std::optional<double> endTime = std::nullopt) {
+    Scene scene = buildScene(loadCaseTable(casePath(name), overrides));
+    RunOptions opt;
+    opt.progress = false;
+    opt.frames = false;
+    opt.endTime = endTime;
+    return runScene(scene, opt);
+}
+
+// Linear interpolation of a [t, value] series at time t.
+inline double interpolate(const Series& s, double t) {
+    for (std::size_t k = 1; k < s.size(); ++k)
+        if (s[k][0] >= t) {
+            const double f = (t - s[k - 1][0]) / (s[k][0] - s[k - 1][0]);
+            return s[k - 1][1] + f * (s[k][1] - s[k - 1][1]);
+        }
+    return s.back()[1];
+}
+
+}  // namespace emps::cases_test
