@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "app/drop_jet_diagnostics.hpp"
+
 namespace emps {
 
 double kineticEnergy(const Particles& p, double particleMass) {
@@ -11,7 +13,18 @@ double kineticEnergy(const Particles& p, double particleMass) {
     return e;
 }
 
-Metrics::Metrics(const Scene& scene) : scene_(scene) {}
+Metrics::Metrics(const Scene& scene, double endTime) : scene_(scene), endTime_(endTime) {
+    if (scene.type == "drop_jet") jet_ = std::make_unique<DropJetDiagnostics>(scene, endTime);
+}
+
+Metrics::~Metrics() = default;
+
+bool Metrics::samples(long step) const {
+    if (jet_) return jet_->samples(step);
+    return scene_.type == "hydrostatic" && step % sampleEvery_ == 0;
+}
+
+bool Metrics::done() const { return jet_ && jet_->done(); }
 
 // Bottom pressure of the still tank: the mean pressure of the wall particles
 // of the first layer (centres at z = -d/2) over the middle half of the tank.
@@ -58,11 +71,16 @@ double Metrics::front(const Solver& s) const {
     return xmax + 0.5 * s.params().spacing;
 }
 
-void Metrics::afterStep(const Solver& s) {
-    if (scene_.type == "hydrostatic" && s.time() >= 0.5 * scene_.endTime && s.steps() % 10 == 0) {
-        probeSum_ += bottomProbe(s);
-        loadSum_ += bedLoad(s);
-        ++samples_;
+void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
+    if (!samples(s.steps())) return;
+    if (jet_ && oc) jet_->sample(s, *oc);
+    if (scene_.type == "hydrostatic") {
+        lastLoad_ = bedLoad(s);
+        if (s.time() >= 0.5 * endTime_) {
+            probeSum_ += bottomProbe(s);
+            loadSum_ += lastLoad_;
+            ++samples_;
+        }
     }
 }
 
@@ -71,13 +89,15 @@ void Metrics::atOutput(const Solver& s) {
     const double mass = s.params().density * std::pow(s.params().spacing, kDim);
     series_["kinetic_energy"].push_back({t, kineticEnergy(s.particles(), mass)});
     if (scene_.type == "hydrostatic") {
-        series_["bottom_pressure"].push_back({t, bedLoad(s)});
+        series_["bottom_pressure"].push_back({t, lastLoad_});  // the latest sample
         series_["bottom_pressure_probe"].push_back({t, bottomProbe(s)});
     }
     if (scene_.type == "dam_break") series_["front"].push_back({t, front(s)});
+    if (jet_) jet_->atOutput(t, series_);
 }
 
-void Metrics::finish(nlohmann::json& summary) const {
+void Metrics::finish(nlohmann::json& summary, FrameWriter* writer) const {
+    if (jet_) jet_->finish(summary, writer);
     if (scene_.type == "hydrostatic") {
         const double rho = scene_.fluid.density, g = std::abs(scene_.fluid.gravity[kUp]);
         summary["bottom_pressure"] = samples_ ? loadSum_ / samples_ : 0.0;

@@ -3,6 +3,7 @@
 // and scalar time series for the regression tests and plots.
 #include <array>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -14,14 +15,23 @@ namespace emps {
 
 using Series = std::vector<std::array<double, 2>>;  // [t, value]
 
+class DropJetDiagnostics;
+class FrameWriter;
+class OpenChannel;
+
 class Metrics {
 public:
-    explicit Metrics(const Scene& scene);
-    // Called after every step; cheap unless this step is a sampling step.
-    void afterStep(const Solver& s);
+    Metrics(const Scene& scene, double endTime);
+    ~Metrics();
+    // Whether step number `step` samples (and so needs the boundary forces).
+    bool samples(long step) const;
+    // Called after every step; does work only on sampling steps.
+    void afterStep(const Solver& s, const OpenChannel* oc);
     // Called at every output time.
     void atOutput(const Solver& s);
-    void finish(nlohmann::json& summary) const;
+    // Early stop: the scene's own criterion says the run has what it needs.
+    bool done() const;
+    void finish(nlohmann::json& summary, FrameWriter* writer) const;
     const std::map<std::string, Series>& series() const { return series_; }
 
 private:
@@ -30,9 +40,12 @@ private:
     double front(const Solver& s) const;
 
     const Scene& scene_;
+    double endTime_;
+    long sampleEvery_ = 10;
     std::map<std::string, Series> series_;
-    double probeSum_ = 0, loadSum_ = 0;
+    double probeSum_ = 0, loadSum_ = 0, lastLoad_ = 0;
     long samples_ = 0;
+    std::unique_ptr<DropJetDiagnostics> jet_;
 };
 
 double kineticEnergy(const Particles& p, double particleMass);

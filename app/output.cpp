@@ -110,6 +110,20 @@ void FrameWriter::write(const Particles& p, double time, long step) {
     writeXdmf();
 }
 
+void FrameWriter::writeArray(const std::string& path, const std::vector<double>& data, std::size_t rows, std::size_t cols) {
+    const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lcpl, 1);
+    const hsize_t dims[2] = {rows, cols};
+    const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
+    const hid_t set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    if (set < 0) throw std::runtime_error("HDF5: cannot create " + path);
+    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path.c_str());
+    H5Dclose(set);
+    H5Sclose(space);
+    H5Pclose(lcpl);
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+}
+
 void FrameWriter::writeXdmf() const {
     // Written to a temporary and renamed: a reader never sees half a file.
     const std::string tmp = dir_ + "/run.xmf.tmp";

@@ -18,6 +18,8 @@ public:
     FrameWriter& operator=(const FrameWriter&) = delete;
 
     void write(const Particles& p, double time, long step);
+    // A rows x cols array of doubles at path (groups created as needed).
+    void writeArray(const std::string& path, const std::vector<double>& data, std::size_t rows, std::size_t cols);
     int frames() const { return static_cast<int>(times_.size()); }
 
 private:

@@ -12,11 +12,30 @@
 #endif
 
 #include "app/output.hpp"
+#include "fluid/open_channel.hpp"
 
 namespace emps {
 
 namespace {
 std::atomic<int> gSignal{0};
+
+OpenChannelSpec openChannelSpec(const Scene& s) {
+    const Channel& c = s.channel;
+    OpenChannelSpec o;
+    o.inletX = -c.upstreamLength;
+    o.inletBed = c.stepHeight;
+    o.depth = c.inflowDepth;
+    o.velocity = c.inflowVelocity;
+    o.bufferLayers = c.bufferLayers;
+    o.outletX = c.downstreamLength;
+    if (c.outlet == "level") {
+        o.targetDepth = c.targetDepth;
+        o.sinkX0 = c.downstreamLength - c.sillLength;
+        o.sinkX1 = c.downstreamLength;
+        o.stationX = c.tailwaterStation;
+    }
+    return o;
+}
 extern "C" void onSignal(int sig) { gSignal = sig; }
 
 // Installs the handlers for the duration of a run and restores the old ones.
@@ -43,8 +62,14 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
 RunResult runScene(Scene& scene, const RunOptions& opt) {
     using Clock = std::chrono::steady_clock;
     const double endTime = opt.endTime.value_or(scene.endTime);
-    Solver solver(scene.fluid, scene.particles, scene.domain);
-    Metrics metrics(scene);
+    std::unique_ptr<OpenChannel> channel;
+    Particles initial = scene.particles;
+    if (scene.type == "drop_jet") {
+        channel = std::make_unique<OpenChannel>(openChannelSpec(scene), scene.fluid.spacing);
+        channel->initialise(initial);
+    }
+    Solver solver(scene.fluid, std::move(initial), scene.domain);
+    Metrics metrics(scene, endTime);
     std::unique_ptr<FrameWriter> writer;
     if (!opt.outDir.empty() && opt.frames) writer = std::make_unique<FrameWriter>(opt.outDir, scene.resolved);
     SignalGuard guard;
@@ -63,9 +88,11 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     auto lastReport = start;
     double particleSteps = 0.0;
     while (solver.steps() < totalSteps) {
+        solver.setBoundaryForces(metrics.samples(solver.steps() + 1));
         solver.step();
         particleSteps += static_cast<double>(solver.particles().size());
-        metrics.afterStep(solver);
+        if (channel) channel->afterStep(solver.particles(), dt);
+        metrics.afterStep(solver, channel.get());
         if (auto fault = solver.check()) {
             res.status = fmt::format("blow-up at step {} (t = {:.6g} s): {}", solver.steps(), solver.time(), fault->cause);
             spdlog::error("{}", res.status);
@@ -79,6 +106,11 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
             break;
         }
         if (solver.steps() % outputEvery == 0) output();
+        if (metrics.done()) {
+            spdlog::info("steady at t = {:.3f} s and averaged over the window: stopping early", solver.time());
+            if (solver.steps() % outputEvery != 0) output();
+            break;
+        }
         const auto now = Clock::now();
         if (opt.progress && now - lastReport > std::chrono::seconds(2)) {
             lastReport = now;
@@ -103,7 +135,12 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
 #ifdef _OPENMP
     j["threads"] = omp_get_max_threads();
 #endif
-    metrics.finish(j);
+    if (channel) {
+        j["inflow_particles_added"] = channel->added();
+        j["outflow_particles_removed"] = channel->removed();
+        if (scene.channel.outlet == "level") j["outlet_crest"] = channel->crest();
+    }
+    metrics.finish(j, writer.get());
     res.series = metrics.series();
     j["series"] = res.series;
     if (!opt.outDir.empty()) {

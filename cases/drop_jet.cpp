@@ -41,6 +41,11 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     const double initialTailwater = in.nonNegative("outlet.initial_depth", 0.0);
     c.tailwaterStation = in.number("diagnostics.tailwater_station");
     c.averageWindow = in.positive("diagnostics.average_window");
+    c.gridCell = in.number("diagnostics.grid_cell", 2 * d);
+    if (c.gridCell < d) in.fail("diagnostics.grid_cell", "must be at least the particle spacing");
+    c.stopWhenSteady = in.flag("diagnostics.stop_when_steady", false);
+    c.steadyTolerance = in.number("diagnostics.steady_tolerance", c.steadyTolerance);
+    if (!(c.steadyTolerance > 0)) in.fail("diagnostics.steady_tolerance", "must be > 0");
     if (c.tailwaterStation <= 0 || c.tailwaterStation >= c.downstreamLength)
         in.fail("diagnostics.tailwater_station", "must lie on the downstream bed (0 < x < downstream_length)");
 

@@ -70,7 +70,6 @@ void buildHydrostatic(const CaseReader& in, Scene& s) {
     s.waterDepth = in.positive("water.depth");
     if (s.waterDepth > s.geometry.open.hi[kUp]) in.fail("water.depth", "must not exceed tank.height");
     s.geometry.water.push_back(box2(0.0, 0.0, s.tankWidth, s.waterDepth));
-    s.fluid.boundaryForces = true;  // the bed load is the bottom-pressure metric
     s.velocityScale = std::sqrt(2.0 * std::abs(s.fluid.gravity[kUp]) * s.waterDepth);
 }
 

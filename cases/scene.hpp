@@ -18,7 +18,10 @@ struct Channel {
     double sillHeight = 0, sillLength = 0, sillX = 0;
     double targetDepth = 0;    // tailwater-level outlet, m
     double tailwaterStation = 0;
-    double averageWindow = 5.0;
+    double averageWindow = 5.0;     // s, diagnostics are averaged over the last window
+    double gridCell = 0.01;         // m, cell of the mean velocity grid
+    bool stopWhenSteady = false;    // early stop: steady, then one averaging window
+    double steadyTolerance = 0.002; // m, largest change of the 1 s mean surface counted as steady
 };
 
 struct Scene {

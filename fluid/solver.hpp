@@ -51,6 +51,9 @@ public:
     double time() const { return time_; }
     long steps() const { return steps_; }
     void setClock(double time, long steps) { time_ = time; steps_ = steps; }
+    // Fluid forces on the boundary particles are summed only in the steps that
+    // ask for them (metrics sample a few steps; coupling asks every step).
+    void setBoundaryForces(bool on) { prm_.boundaryForces = on; }
     // Force (N per unit width in 2D) exerted by the fluid on each non-fluid
     // particle during the last step; filled only with params.boundaryForces.
     const std::vector<Vec>& boundaryForce() const { return force_; }

@@ -1,0 +1,230 @@
+#include "app/drop_jet_diagnostics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "app/output.hpp"
+
+namespace emps {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+bool isWater(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
+// The region whose steadiness and undisturbedness the case is about (issue 3).
+constexpr double kRegionX0 = -0.1, kRegionX1 = 0.8;
+}  // namespace
+
+std::vector<Eddy> findEddies(const MeanGrid& g, int radius, double threshold) {
+    auto at = [&](const std::vector<double>& f, int i, int k) { return f[static_cast<std::size_t>(k * g.nx + i)]; };
+    auto valid = [&](int i, int k) { return i >= 0 && k >= 0 && i < g.nx && k < g.nz && !std::isnan(at(g.u, i, k)); };
+    std::vector<double> gamma(g.u.size(), 0.0);
+    const int need = (2 * radius + 1) * (2 * radius + 1) * 7 / 10;  // 70% of the neighbourhood holds water
+    for (int k = 0; k < g.nz; ++k)
+        for (int i = 0; i < g.nx; ++i) {
+            if (!valid(i, k)) continue;
+            double sum = 0;
+            int n = 0;
+            for (int dk = -radius; dk <= radius; ++dk)
+                for (int di = -radius; di <= radius; ++di) {
+                    if ((di == 0 && dk == 0) || !valid(i + di, k + dk)) continue;
+                    const double u = at(g.u, i + di, k + dk), w = at(g.w, i + di, k + dk);
+                    const double speed = std::hypot(u, w);
+                    if (speed <= 0) continue;
+                    sum += (di * w - dk * u) / (std::hypot(di, dk) * speed);
+                    ++n;
+                }
+            if (n >= need) gamma[static_cast<std::size_t>(k * g.nx + i)] = sum / n;
+        }
+    std::vector<Eddy> eddies;
+    for (int k = 0; k < g.nz; ++k)
+        for (int i = 0; i < g.nx; ++i) {
+            const double gi = std::abs(gamma[static_cast<std::size_t>(k * g.nx + i)]);
+            if (gi < threshold) continue;
+            bool peak = true;
+            for (int dk = -radius; dk <= radius && peak; ++dk)
+                for (int di = -radius; di <= radius && peak; ++di)
+                    if (valid(i + di, k + dk) && std::abs(gamma[static_cast<std::size_t>((k + dk) * g.nx + i + di)]) > gi) peak = false;
+            if (!peak) continue;
+            // Circulation = integral of the vorticity dw/dx - du/dz over the neighbourhood.
+            double circ = 0;
+            for (int dk = -radius; dk <= radius; ++dk)
+                for (int di = -radius; di <= radius; ++di) {
+                    const int a = i + di, b = k + dk;
+                    if (!valid(a - 1, b) || !valid(a + 1, b) || !valid(a, b - 1) || !valid(a, b + 1)) continue;
+                    const double om = (at(g.w, a + 1, b) - at(g.w, a - 1, b)) / (2 * g.cell) -
+                                      (at(g.u, a, b + 1) - at(g.u, a, b - 1)) / (2 * g.cell);
+                    circ += om * g.cell * g.cell;
+                }
+            eddies.push_back({g.x0 + (i + 0.5) * g.cell, g.z0 + (k + 0.5) * g.cell, circ});
+        }
+    std::sort(eddies.begin(), eddies.end(), [](const Eddy& a, const Eddy& b) { return std::abs(a.circulation) > std::abs(b.circulation); });
+    return eddies;
+}
+
+DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
+    : scene_(scene), ch_(scene.channel), d_(scene.fluid.spacing), window_(scene.channel.averageWindow) {
+    earlyStop_ = ch_.stopWhenSteady;
+    steadyTol_ = ch_.steadyTolerance;
+    windowStart_ = earlyStop_ ? std::numeric_limits<double>::infinity() : std::max(0.0, endTime - window_);
+    sampleEvery_ = std::max(1L, static_cast<long>(std::llround(0.01 / scene.fluid.dt)));
+    binX0_ = -ch_.upstreamLength;
+    nBins_ = static_cast<int>(std::ceil((ch_.downstreamLength + ch_.upstreamLength) / binDx_));
+    binBed_.resize(static_cast<std::size_t>(nBins_));
+    for (int b = 0; b < nBins_; ++b) binBed_[static_cast<std::size_t>(b)] = bedAt(binX0_ + (b + 0.5) * binDx_);
+    depthSum_.assign(static_cast<std::size_t>(nBins_), 0.0);
+    blockSum_.assign(static_cast<std::size_t>(nBins_), 0.0);
+    grid_.cell = scene.channel.gridCell;
+    grid_.x0 = -ch_.upstreamLength;
+    grid_.z0 = 0.0;
+    grid_.nx = static_cast<int>(std::ceil((ch_.downstreamLength + ch_.upstreamLength) / grid_.cell));
+    grid_.nz = static_cast<int>(std::ceil(ch_.wallHeight / grid_.cell));
+    const std::size_t cells = static_cast<std::size_t>(grid_.nx * grid_.nz);
+    gu_.assign(cells, 0.0);
+    gw_.assign(cells, 0.0);
+    gn_.assign(cells, 0.0);
+}
+
+// Bed elevation: the top of the highest solid shape under x that is not a wall.
+double DropJetDiagnostics::bedAt(double x) const {
+    double bed = 0.0;
+    for (const auto& s : scene_.geometry.solids)
+        if (s.box.lo[0] < x && x < s.box.hi[0] && s.box.hi[kUp] < ch_.wallHeight - 1e-9) bed = std::max(bed, s.box.hi[kUp]);
+    return bed;
+}
+
+void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
+    const auto& p = s.particles();
+    const double t = s.time();
+    lastTime_ = t;
+    const bool inWindow = t >= windowStart_;
+    if (inWindow && removedAtStart_ < 0) removedAtStart_ = oc.removed();
+    removedLast_ = oc.removed();
+    std::vector<double> depth(static_cast<std::size_t>(nBins_), 0.0);
+    const double xq = oc.spec().inletX + (ch_.bufferLayers + 6) * d_;
+    double q = 0, tail = 0, face = 0;
+    const auto& f = s.boundaryForce();
+    const bool forces = f.size() == p.size();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec& x = p.pos[i];
+        if (isWater(p.kind[i])) {
+            const int b = static_cast<int>(std::floor((x[0] - binX0_) / binDx_));
+            if (b >= 0 && b < nBins_) depth[static_cast<std::size_t>(b)] += d_ * d_ / binDx_;
+            if (std::abs(x[0] - xq) < 1.5 * d_) q += p.vel[i][0] * d_ * d_ / (3 * d_);
+            if (std::abs(x[0] - ch_.tailwaterStation) < 1.5 * d_) tail += d_ * d_ / (3 * d_);
+            if (inWindow) {
+                const int gi = static_cast<int>(std::floor((x[0] - grid_.x0) / grid_.cell));
+                const int gk = static_cast<int>(std::floor((x[kUp] - grid_.z0) / grid_.cell));
+                if (gi >= 0 && gk >= 0 && gi < grid_.nx && gk < grid_.nz) {
+                    const std::size_t c = static_cast<std::size_t>(gk * grid_.nx + gi);
+                    gu_[c] += p.vel[i][0];
+                    gw_[c] += p.vel[i][kUp];
+                    gn_[c] += 1;
+                }
+            }
+        } else if (forces && x[0] < 0 && x[0] > -scene_.geometry.wallThickness && x[kUp] > 0 && x[kUp] < ch_.stepHeight) {
+            face -= f[i][0];  // the pool pushes the step face upstream (-x): reported as a positive load
+        }
+    }
+    qInOut_ += q;
+    tailOut_ += tail;
+    ++outSamples_;
+    if (inWindow) {
+        for (int b = 0; b < nBins_; ++b) depthSum_[static_cast<std::size_t>(b)] += depth[static_cast<std::size_t>(b)];
+        qInSum_ += q;
+        tailSum_ += tail;
+        faceSum_ += face;
+        ++windowSamples_;
+    }
+    for (int b = 0; b < nBins_; ++b) blockSum_[static_cast<std::size_t>(b)] += depth[static_cast<std::size_t>(b)];
+    ++blockSamples_;
+    checkSteady(t);
+}
+
+// Steady: the mean surface of consecutive 1 s blocks differs by less than the
+// tolerance everywhere in x = -0.1...0.8 m, for two block changes in a row.
+void DropJetDiagnostics::checkSteady(double t) {
+    if (t - blockStart_ < 1.0 - 1e-9) return;
+    for (auto& v : blockSum_) v /= static_cast<double>(blockSamples_);
+    if (!lastBlock_.empty()) {
+        double change = 0;
+        for (int b = 0; b < nBins_; ++b) {
+            const double xc = binX0_ + (b + 0.5) * binDx_;
+            if (xc > kRegionX0 && xc < kRegionX1)
+                change = std::max(change, std::abs(blockSum_[static_cast<std::size_t>(b)] - lastBlock_[static_cast<std::size_t>(b)]));
+        }
+        steadyBlocks_ = change < steadyTol_ ? steadyBlocks_ + 1 : 0;
+        if (steadyBlocks_ >= 2 && steadySince_ < 0) {
+            steadySince_ = blockStart_ - 1.0;  // start of the first of the three matching blocks
+            if (earlyStop_) {
+                windowStart_ = t;
+                removedAtStart_ = -1;
+            }
+        }
+        if (steadyBlocks_ == 0 && !earlyStop_) steadySince_ = -1;  // unsteady again: forget
+    }
+    lastBlock_ = blockSum_;
+    std::fill(blockSum_.begin(), blockSum_.end(), 0.0);
+    blockSamples_ = 0;
+    blockStart_ = t;
+}
+
+void DropJetDiagnostics::atOutput(double t, std::map<std::string, Series>& series) {
+    if (outSamples_ > 0) {
+        series["discharge_in"].push_back({t, qInOut_ / outSamples_});
+        series["tailwater_depth"].push_back({t, tailOut_ / outSamples_});
+    }
+    if (t > lastOutputTime_)
+        series["discharge_out"].push_back({t, (removedLast_ - removedAtOutput_) * d_ * d_ / (t - lastOutputTime_)});
+    removedAtOutput_ = removedLast_;
+    lastOutputTime_ = t;
+    qInOut_ = tailOut_ = 0;
+    outSamples_ = 0;
+}
+
+void DropJetDiagnostics::finish(nlohmann::json& j, FrameWriter* writer) const {
+    const double n = std::max<long>(1, windowSamples_);
+    nlohmann::json profile = nlohmann::json::array();
+    for (int b = 0; b < nBins_; ++b) {
+        const double depth = depthSum_[static_cast<std::size_t>(b)] / n;
+        if (depth > 0) profile.push_back({binX0_ + (b + 0.5) * binDx_, binBed_[static_cast<std::size_t>(b)] + depth});
+    }
+    j["surface_profile"] = profile;
+    j["averaging_window"] = {std::isfinite(windowStart_) ? windowStart_ : lastTime_, lastTime_};
+    j["discharge_in"] = qInSum_ / n;
+    j["discharge_in_target"] = ch_.inflowDepth * ch_.inflowVelocity;
+    const double span = lastTime_ - (std::isfinite(windowStart_) ? windowStart_ : lastTime_);
+    j["discharge_out"] = span > 0 && removedAtStart_ >= 0 ? (removedLast_ - removedAtStart_) * d_ * d_ / span : 0.0;
+    j["tailwater_station"] = ch_.tailwaterStation;
+    j["tailwater_depth"] = tailSum_ / n;
+    j["step_face_force"] = faceSum_ / n;
+    // For comparison: still water of the tailwater depth on the whole face.
+    const double ht = tailSum_ / n, hs = ch_.stepHeight;
+    j["step_face_force_hydrostatic"] = scene_.fluid.density * std::abs(scene_.fluid.gravity[kUp]) * (ht * hs - 0.5 * hs * hs);
+    j["steady"] = steadySince_ >= 0;
+    j["steady_since"] = steadySince_ >= 0 ? nlohmann::json(steadySince_) : nlohmann::json(nullptr);
+    j["outlet"] = ch_.outlet;
+    if (ch_.outlet == "level") j["target_depth"] = ch_.targetDepth;
+    // Mean velocity field of the window on the grid; eddies found in it.
+    MeanGrid g = grid_;
+    g.u.assign(gu_.size(), kNaN);
+    g.w.assign(gw_.size(), kNaN);
+    // A cell is water when it held a particle in at least half the samples.
+    const double minCount = 0.5 * n * std::pow(grid_.cell / d_, kDim);
+    for (std::size_t c = 0; c < gu_.size(); ++c)
+        if (gn_[c] > 0 && gn_[c] >= minCount) {
+            g.u[c] = gu_[c] / gn_[c];
+            g.w[c] = gw_[c] / gn_[c];
+        }
+    nlohmann::json eddies = nlohmann::json::array();
+    for (const auto& e : findEddies(g, 2, 0.8))
+        if (e.x > kRegionX0 && e.x < kRegionX1) eddies.push_back({{"x", e.x}, {"z", e.z}, {"circulation", e.circulation}});
+    j["vortices"] = eddies;
+    if (writer) {
+        writer->writeArray("mean_flow/u", g.u, static_cast<std::size_t>(g.nz), static_cast<std::size_t>(g.nx));
+        writer->writeArray("mean_flow/w", g.w, static_cast<std::size_t>(g.nz), static_cast<std::size_t>(g.nx));
+        writer->writeArray("mean_flow/origin_cell", {g.x0, g.z0, g.cell}, 3, 1);
+    }
+}
+
+}  // namespace emps

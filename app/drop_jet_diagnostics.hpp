@@ -1,0 +1,74 @@
+#pragma once
+// Diagnostics of the drop-jet scene (issue 3): time-averaged surface profile,
+// discharges, tailwater depth, eddies of the mean flow, force on the step
+// face, and whether (and since when) the flow is steady.
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "app/metrics.hpp"
+#include "fluid/open_channel.hpp"
+
+namespace emps {
+
+class FrameWriter;
+
+struct MeanGrid {
+    double x0 = 0, z0 = 0, cell = 0;
+    int nx = 0, nz = 0;
+    std::vector<double> u, w;  // nz x nx, row-major (z outer), NaN where no water
+};
+
+struct Eddy {
+    double x, z, circulation;  // m, m, m^2/s (positive counter-clockwise in the x-z plane)
+};
+
+// Eddy centres of a mean velocity field by the Gamma-1 criterion of Graftieaux,
+// Michard & Grosjean (2001): Gamma1(P) = mean over M near P of sin(angle(PM, U_M));
+// |Gamma1| near 1 marks a vortex centre. Circulation from the vorticity inside
+// the same neighbourhood (Stokes).
+std::vector<Eddy> findEddies(const MeanGrid& g, int radius, double threshold);
+
+class DropJetDiagnostics {
+public:
+    DropJetDiagnostics(const Scene& scene, double endTime);
+    bool samples(long step) const { return step % sampleEvery_ == 0; }
+    void sample(const Solver& s, const OpenChannel& oc);
+    void atOutput(double t, std::map<std::string, Series>& series);
+    // True once the flow is steady and the averaging window after it is full.
+    bool done() const { return earlyStop_ && steadySince_ >= 0 && lastTime_ >= windowStart_ + window_ - 1e-9; }
+    void finish(nlohmann::json& summary, FrameWriter* writer) const;
+
+private:
+    double bedAt(double x) const;
+    void checkSteady(double t);
+
+    const Scene& scene_;
+    const Channel& ch_;
+    double d_, window_, windowStart_, lastTime_ = 0;
+    long sampleEvery_;
+    bool earlyStop_;
+    double steadyTol_;
+    // Surface profile bins (1 cm) over the whole channel.
+    double binX0_, binDx_ = 0.01;
+    int nBins_;
+    std::vector<double> binBed_;
+    std::vector<double> depthSum_;  // in the averaging window
+    long windowSamples_ = 0;
+    std::vector<double> blockSum_, lastBlock_;  // 1 s blocks for the steadiness test
+    long blockSamples_ = 0;
+    double blockStart_ = 0;
+    int steadyBlocks_ = 0;
+    double steadySince_ = -1;
+    // Mean velocity grid.
+    MeanGrid grid_;
+    std::vector<double> gu_, gw_, gn_;
+    // Discharges and forces.
+    double qInSum_ = 0, tailSum_ = 0, faceSum_ = 0;
+    long removedAtStart_ = -1, removedLast_ = 0;
+    double qInOut_ = 0, tailOut_ = 0;  // since the last output
+    long outSamples_ = 0;
+    long removedAtOutput_ = 0;
+    double lastOutputTime_ = 0;
+};
+
+}  // namespace emps

@@ -1,0 +1,58 @@
+#pragma once
+// Open-channel boundaries: an inflow buffer that feeds particles at a given
+// depth and velocity, removal of particles leaving over the downstream end,
+// and optionally a tailwater-level outlet that removes particles so as to
+// hold a target depth at a station.
+#include <cstdint>
+#include <vector>
+
+#include "fluid/particles.hpp"
+
+namespace emps {
+
+struct OpenChannelSpec {
+    double inletX = 0;        // upstream end (face of the inlet wall), m
+    double inletBed = 0;      // bed elevation at the inlet, m
+    double depth = 0;         // h_in, m
+    double velocity = 0;      // v_in, m/s
+    int bufferLayers = 4;     // columns of imposed velocity
+    double outletX = 0;       // particles past it are removed, m
+    // Tailwater-level outlet (off when targetDepth == 0): fluid in the sink
+    // zone [sinkX0, sinkX1] above the crest is removed; an integral controller
+    // moves the crest until the depth at stationX equals targetDepth.
+    double targetDepth = 0;
+    double sinkX0 = 0, sinkX1 = 0;
+    double stationX = 0, stationBed = 0;
+    double controlTime = 2.0;  // s, integral time of the crest controller
+};
+
+class OpenChannel {
+public:
+    OpenChannel(const OpenChannelSpec& spec, double spacing);
+    // Turns the water inside the buffer into Inflow particles, gives the
+    // upstream water the inflow velocity, and reserves room for growth.
+    void initialise(Particles& p) const;
+    // After every fluid step: advance the inflow, join new columns, release
+    // particles that left the buffer, remove outflow and run the level outlet.
+    void afterStep(Particles& p, double dt);
+
+    long added() const { return added_; }
+    long removed() const { return removed_; }
+    double crest() const { return crest_; }
+    double stationDepth() const { return stationDepth_; }
+    const OpenChannelSpec& spec() const { return spec_; }
+
+private:
+    void spawnColumn(Particles& p, double x) const;
+    double measureStation(const Particles& p) const;
+
+    OpenChannelSpec spec_;
+    double d_;
+    int layers_;
+    double shift_ = 0;  // distance the newest column has moved into the buffer
+    long added_ = 0, removed_ = 0;
+    double crest_ = 0, stationDepth_ = 0;
+    std::vector<std::uint8_t> flag_;
+};
+
+}  // namespace emps
