@@ -27,12 +27,11 @@ add_compile_options(-Wall -Wextra)
 include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(fluid)
-# rigid and coupling: issue 4
-#add_subdirectory(rigid)
+add_subdirectory(rigid)
 #add_subdirectory(coupling)
 add_subdirectory(cases)
 add_subdirectory(app)
-#add_subdirectory(bench)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)

@@ -216,6 +216,25 @@ void DropJetDiagnostics::finish(nlohmann::json& j, FrameWriter* writer) const {
             g.u[c] = gu_[c] / gn_[c];
             g.w[c] = gw_[c] / gn_[c];
         }
+    // The paper's bottom jet and surface roller in numbers: the mean streamwise
+    // velocity of the lowest water cells over x = 0.1...0.5 m, and of the topmost
+    // water cell of each column over x = 0.15...0.35 m (the roller near 25 cm).
+    double bed = 0, top = 0;
+    int nb = 0, nt = 0;
+    for (int i = 0; i < g.nx; ++i) {
+        const double xc = g.x0 + (i + 0.5) * g.cell;
+        if (xc > 0.1 && xc < 0.5)
+            for (int k = 0; k < g.nz && g.z0 + k * g.cell < 0.02; ++k)
+                if (!std::isnan(g.u[static_cast<std::size_t>(k * g.nx + i)])) bed += g.u[static_cast<std::size_t>(k * g.nx + i)], ++nb;
+        if (xc > 0.15 && xc < 0.35)
+            for (int k = g.nz - 1; k >= 0; --k)
+                if (!std::isnan(g.u[static_cast<std::size_t>(k * g.nx + i)])) {
+                    top += g.u[static_cast<std::size_t>(k * g.nx + i)], ++nt;
+                    break;
+                }
+    }
+    j["bottom_jet_velocity"] = nb ? bed / nb : 0.0;
+    j["surface_roller_velocity"] = nt ? top / nt : 0.0;
     nlohmann::json eddies = nlohmann::json::array();
     for (const auto& e : findEddies(g, 2, 0.8))
         if (e.x > kRegionX0 && e.x < kRegionX1) eddies.push_back({{"x", e.x}, {"z", e.z}, {"circulation", e.circulation}});

@@ -1,7 +1,8 @@
 include(GoogleTest)
 
-add_executable(unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/case_file_test.cpp)
-target_link_libraries(unit_tests PRIVATE emps_run GTest::gtest_main)
+add_executable(unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/case_file_test.cpp
+               unit/rigid_test.cpp)
+target_link_libraries(unit_tests PRIVATE emps_run emps_rigid GTest::gtest_main)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Tests that run cases find them (and ../shared/data) through EMPS_SOURCE_DIR.

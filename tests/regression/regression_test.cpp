@@ -32,8 +32,7 @@ std::string referencePath(const std::string& name) {
 // order) moves these series by far more than 1%.
 constexpr double kRtol = 0.01;
 
-void compareOrRegenerate(const Regression& c) {
-    const RunResult r = cases_test::runCase(c.caseFile, c.overrides, c.endTime);
+void compareOrRegenerate(const Regression& c, const RunResult& r) {
     ASSERT_EQ(r.status, "ok");
     const std::string path = referencePath(c.name);
     if (std::getenv("EMPS_REGENERATE_REFERENCES")) {
@@ -58,14 +57,50 @@ void compareOrRegenerate(const Regression& c) {
             EXPECT_NEAR(got[k][1], want[k][1], kRtol * scale) << name << " at t = " << want[k][0];
     }
 }
+
+RunResult run(const Regression& c) { return cases_test::runCase(c.caseFile, c.overrides, c.endTime); }
 }  // namespace
 
 TEST(Regression, HydrostaticCoarse) {
-    compareOrRegenerate({"hydrostatic_coarse", "hydrostatic.toml",
-                         {"particles.spacing=0.02", "time.dt=4e-4", "time.output_interval=0.02"}, 0.6});
+    const Regression c{"hydrostatic_coarse", "hydrostatic.toml",
+                       {"particles.spacing=0.02", "time.dt=4e-4", "time.output_interval=0.02"}, 0.6};
+    compareOrRegenerate(c, run(c));
 }
 
 TEST(Regression, DamBreakCoarse) {
-    compareOrRegenerate({"dam_break_coarse", "dam_break.toml",
-                         {"particles.spacing=0.005", "time.dt=1e-4", "time.output_interval=0.01"}, 0.2});
+    const Regression c{"dam_break_coarse", "dam_break.toml",
+                       {"particles.spacing=0.005", "time.dt=1e-4", "time.output_interval=0.01"}, 0.2};
+    compareOrRegenerate(c, run(c));
+}
+
+// The drop jet at d = 10 mm for 6 s (diagnostics over the last 2 s): the
+// series against the reference, and the physics that must hold already.
+TEST(Regression, DropJetCoarse) {
+    const Regression c{"drop_jet_coarse", "drop_jet.toml",
+                       {"particles.spacing=0.01", "time.dt=2e-4", "diagnostics.average_window=2"}, 6.0};
+    const RunResult r = run(c);
+    compareOrRegenerate(c, r);
+    const double qIn = r.summary["discharge_in"], qOut = r.summary["discharge_out"];
+    const double q = r.summary["discharge_in_target"];
+    // Inflow: the buffer must deliver the q set in the case, within 2% (issue 3):
+    // columns enter exactly at v_in; what can go wrong is a gap or a burst behind the buffer.
+    EXPECT_NEAR(qIn / q, 1.0, 0.02);
+    // Mass balance: the pool was filled to its steady level at t = 0, so the
+    // outflow matches the inflow within 3% (issue 3) once the start-up wave has passed (4 s).
+    EXPECT_NEAR(qOut / qIn, 1.0, 0.03);
+    // The jet runs along the bed: the mean streamwise velocity of the lowest
+    // 2 cm over x = 0.1-0.5 m carries a good part of v_in = 0.8 m/s. Without a
+    // bottom jet (a surface jet or a stalled pool) it is near zero or negative;
+    // 0.2 m/s is a quarter of v_in, well below the 0.4 m/s seen at this resolution.
+    EXPECT_GT(r.summary["bottom_jet_velocity"].get<double>(), 0.2);
+}
+
+// The tailwater-level outlet at d = 10 mm: asked for 10.92 cm, it must hold
+// it within 3 mm (issue 3) after 8 s (four integral times of the controller).
+TEST(Regression, DropJetLevelOutletCoarse) {
+    const RunResult r = cases_test::runCase(
+        "drop_jet_level.toml", {"particles.spacing=0.01", "time.dt=2e-4", "diagnostics.average_window=2"}, 8.0);
+    ASSERT_EQ(r.status, "ok");
+    EXPECT_NEAR(r.summary["tailwater_depth"].get<double>(), r.summary["target_depth"].get<double>(), 0.003);
+    EXPECT_NEAR(r.summary["discharge_out"].get<double>() / r.summary["discharge_in"].get<double>(), 1.0, 0.03);
 }

@@ -1,0 +1,71 @@
+// The Bullet wrapper: planar dynamics, resting contact, Coulomb friction.
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "rigid/world.hpp"
+
+using namespace emps::rigid;
+
+namespace {
+// A 4 cm x 2 cm concrete block on a fixed bed whose top is z = 0.
+struct BlockOnBed {
+    World world;
+    int block;
+    explicit BlockOnBed(const Vec2& gravity, double friction = 0.6) : world(gravity) {
+        world.addBox({Vec2(0, -0.05), Vec2(2.0, 0.1), 0, 0, 1.0});  // bed, friction 1: the block's sets the product
+        block = world.addBox({Vec2(0, 0.01), Vec2(0.04, 0.02), 0, 2300, friction});
+    }
+};
+}  // namespace
+
+TEST(Rigid, FreeBodyFollowsNewtonInThePlane) {
+    World w(Vec2(0, 0));
+    const int b = w.addBox({Vec2(0, 0), Vec2(0.04, 0.02), 0, 2300, 0.5});
+    const double m = 2300 * 0.04 * 0.02, inertia = m * (0.04 * 0.04 + 0.02 * 0.02) / 12;
+    EXPECT_NEAR(w.mass(b), m, 1e-12);
+    const Vec2 f(0.3, -0.2);
+    const double tq = 1e-4;
+    w.setLoad(b, f, tq);
+    const double t = 0.1;
+    for (int k = 0; k < 100; ++k) w.step(t / 100, 1);
+    const State s = w.state(b);
+    // Semi-implicit Euler over 100 steps: x = a t^2/2 (1 + 1/N); 2% covers it.
+    EXPECT_NEAR(s.center.x(), f.x() / m * t * t / 2, 0.02 * std::abs(f.x() / m * t * t / 2));
+    EXPECT_NEAR(s.center.y(), f.y() / m * t * t / 2, 0.02 * std::abs(f.y() / m * t * t / 2));
+    EXPECT_NEAR(s.velocity.x(), f.x() / m * t, 1e-9);
+    EXPECT_NEAR(s.angularVelocity, tq / inertia * t, 1e-6 * tq / inertia * t);
+}
+
+TEST(Rigid, BlockAtRestStaysAtRest) {
+    BlockOnBed s(Vec2(0, -9.81));
+    double maxMove = 0, maxSpeed = 0;
+    for (int k = 0; k < 20000; ++k) {  // 2 s at the fluid's 1e-4 s
+        s.world.step(1e-4, 1);
+        const State st = s.world.state(s.block);
+        maxMove = std::max(maxMove, (st.center - Vec2(0, 0.01)).norm());
+        maxSpeed = std::max(maxSpeed, st.velocity.norm());
+    }
+    // No creep, sinking or jitter: under 0.1 mm (0.5% of the block height),
+    // which includes the settling into Bullet's 1 mm collision margin.
+    EXPECT_LT(maxMove, 1e-4);
+    EXPECT_LT(maxSpeed, 1e-2);
+    EXPECT_TRUE(s.world.inContact(s.block));
+}
+
+// A slope of angle alpha is gravity tilted by alpha against the bed.
+static double slideAfter(double alphaDeg, double mu, double t) {
+    const double a = alphaDeg * M_PI / 180;
+    BlockOnBed s(Vec2(9.81 * std::sin(a), -9.81 * std::cos(a)), mu);
+    const int n = static_cast<int>(t / 1e-4);
+    for (int k = 0; k < n; ++k) s.world.step(1e-4, 1);
+    return s.world.state(s.block).center.x();
+}
+
+TEST(Rigid, FrictionHoldsBelowTheFrictionAngleAndSlidesAbove) {
+    const double mu = 0.5;  // friction angle atan(0.5) = 26.6 degrees
+    EXPECT_LT(std::abs(slideAfter(20, mu, 0.5)), 1e-4);
+    // Above it the block slides with a = g (sin a - mu cos a); over 0.5 s:
+    const double a = 35 * M_PI / 180, t = 0.5;
+    const double expected = 0.5 * 9.81 * (std::sin(a) - mu * std::cos(a)) * t * t;
+    EXPECT_NEAR(slideAfter(35, mu, t), expected, 0.1 * expected);
+}
