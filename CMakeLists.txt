@@ -28,7 +28,7 @@ include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(fluid)
 add_subdirectory(rigid)
-#add_subdirectory(coupling)
+add_subdirectory(coupling)
 add_subdirectory(cases)
 add_subdirectory(app)
 add_subdirectory(bench)

@@ -141,21 +141,29 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     checkSteady(t);
 }
 
-// Steady: the mean surface of consecutive 1 s blocks differs by less than the
-// tolerance everywhere in x = -0.1...0.8 m, for two block changes in a row.
+// Steady: the mean surface of consecutive 2 s blocks differs, on average over
+// x = -0.1...0.8 m, by less than the tolerance, for three block changes in a
+// row. The mean, not the largest, change: in the plunging zone the 2 s means
+// still move by ~1 cm with the roller's turbulence long after the flow as a
+// whole has settled (docs/validation.md).
 void DropJetDiagnostics::checkSteady(double t) {
-    if (t - blockStart_ < 1.0 - 1e-9) return;
+    constexpr double kBlock = 2.0;
+    if (t - blockStart_ < kBlock - 1e-9) return;
     for (auto& v : blockSum_) v /= static_cast<double>(blockSamples_);
     if (!lastBlock_.empty()) {
         double change = 0;
+        int bins = 0;
         for (int b = 0; b < nBins_; ++b) {
             const double xc = binX0_ + (b + 0.5) * binDx_;
-            if (xc > kRegionX0 && xc < kRegionX1)
-                change = std::max(change, std::abs(blockSum_[static_cast<std::size_t>(b)] - lastBlock_[static_cast<std::size_t>(b)]));
+            if (xc > kRegionX0 && xc < kRegionX1) {
+                change += std::abs(blockSum_[static_cast<std::size_t>(b)] - lastBlock_[static_cast<std::size_t>(b)]);
+                ++bins;
+            }
         }
+        change /= std::max(1, bins);
         steadyBlocks_ = change < steadyTol_ ? steadyBlocks_ + 1 : 0;
-        if (steadyBlocks_ >= 2 && steadySince_ < 0) {
-            steadySince_ = blockStart_ - 1.0;  // start of the first of the three matching blocks
+        if (steadyBlocks_ >= 3 && steadySince_ < 0) {
+            steadySince_ = blockStart_ - 3 * kBlock;  // start of the first of the four matching blocks
             if (earlyStop_) {
                 windowStart_ = t;
                 removedAtStart_ = -1;
@@ -236,7 +244,7 @@ void DropJetDiagnostics::finish(nlohmann::json& j, FrameWriter* writer) const {
     j["bottom_jet_velocity"] = nb ? bed / nb : 0.0;
     j["surface_roller_velocity"] = nt ? top / nt : 0.0;
     nlohmann::json eddies = nlohmann::json::array();
-    for (const auto& e : findEddies(g, 2, 0.8))
+    for (const auto& e : findEddies(g, 2, ch_.eddyThreshold))
         if (e.x > kRegionX0 && e.x < kRegionX1) eddies.push_back({{"x", e.x}, {"z", e.z}, {"circulation", e.circulation}});
     j["vortices"] = eddies;
     if (writer) {

@@ -61,6 +61,25 @@ double Metrics::bedLoad(const Solver& s) const {
     return -fz / scene_.tankWidth;
 }
 
+// Free-surface level of the tank (m): the mean top edge of the fluid columns
+// (width d) in the outer fifths of the tank, away from anything floating in the middle.
+double waterLevel(const Solver& s, double width) {
+    const auto& p = s.particles();
+    const double d = s.params().spacing;
+    const int n = static_cast<int>(std::lround(width / d));
+    std::vector<double> top(static_cast<std::size_t>(n), -1e30);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != Kind::Fluid) continue;
+        const int c = static_cast<int>(std::floor(p.pos[i][0] / d));
+        if (c >= 0 && c < n) top[static_cast<std::size_t>(c)] = std::max(top[static_cast<std::size_t>(c)], p.pos[i][kUp]);
+    }
+    double sum = 0;
+    int m = 0;
+    for (int c = 0; c < n; ++c)
+        if ((c < n / 5 || c >= n - n / 5) && top[static_cast<std::size_t>(c)] > -1e29) sum += top[static_cast<std::size_t>(c)] + 0.5 * d, ++m;
+    return m ? sum / m : 0.0;
+}
+
 // Surge front: the outer edge (centre + d/2) of the fluid particle farthest
 // from the wall behind the column (x = 0).
 double Metrics::front(const Solver& s) const {
@@ -79,6 +98,7 @@ void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
         if (s.time() >= 0.5 * endTime_) {
             probeSum_ += bottomProbe(s);
             loadSum_ += lastLoad_;
+            levelSum_ += waterLevel(s, scene_.tankWidth);
             ++samples_;
         }
     }
@@ -104,6 +124,7 @@ void Metrics::finish(nlohmann::json& summary, FrameWriter* writer) const {
         summary["bottom_pressure_probe"] = samples_ ? probeSum_ / samples_ : 0.0;
         summary["bottom_pressure_expected"] = rho * g * scene_.waterDepth;
         summary["water_depth"] = scene_.waterDepth;
+        summary["water_level"] = samples_ ? levelSum_ / samples_ : 0.0;
     }
     if (scene_.type == "dam_break") {
         summary["column_width"] = scene_.columnWidth;

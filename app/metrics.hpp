@@ -43,7 +43,7 @@ private:
     double endTime_;
     long sampleEvery_ = 10;
     std::map<std::string, Series> series_;
-    double probeSum_ = 0, loadSum_ = 0, lastLoad_ = 0;
+    double probeSum_ = 0, loadSum_ = 0, lastLoad_ = 0, levelSum_ = 0;
     long samples_ = 0;
     std::unique_ptr<DropJetDiagnostics> jet_;
 };

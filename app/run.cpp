@@ -12,6 +12,7 @@
 #endif
 
 #include "app/output.hpp"
+#include "coupling/blocks.hpp"
 #include "fluid/open_channel.hpp"
 
 namespace emps {
@@ -49,6 +50,41 @@ struct SignalGuard {
     }
 };
 
+// Per block: where it started and ended, how far it went, when it first moved,
+// whether it was dislodged; the time series go into run.h5 under /blocks/N/.
+nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, FrameWriter* writer) {
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t b = 0; b < bc.count(); ++b) {
+        const auto& h = bc.history()[b];
+        const auto& spec = bc.specs()[b];
+        double maxDisp = 0, maxRot = 0;
+        nlohmann::json firstMotion = nullptr;
+        std::vector<double> rows;
+        for (const auto& s : h) {
+            const double disp = (s.center - spec.center).norm(), rot = std::abs(s.angle - spec.angle);
+            maxDisp = std::max(maxDisp, disp);
+            maxRot = std::max(maxRot, rot);
+            if (firstMotion.is_null() && disp > scene.motionThreshold) firstMotion = s.t;
+            rows.insert(rows.end(), {s.t, s.center[0], s.center[kUp], s.angle, s.velocity[0], s.velocity[kUp],
+                                     s.angularVelocity, s.force[0], s.force[kUp], s.torque, s.contact ? 1.0 : 0.0});
+        }
+        const auto& last = h.back();
+        const double size = spec.size.minCoeff();
+        list.push_back({{"id", b},
+                        {"initial", {spec.center[0], spec.center[kUp], spec.angle}},
+                        {"final", {last.center[0], last.center[kUp], last.angle}},
+                        {"max_displacement", maxDisp},
+                        {"max_rotation", maxRot},
+                        {"first_motion_time", firstMotion},
+                        {"dislodged", maxDisp > scene.dislodgedFraction * size || maxRot > scene.dislodgedAngle},
+                        {"mass", spec.density * spec.size.prod()},
+                        {"final_fluid_force", {last.force[0], last.force[kUp]}}});
+        if (writer)
+            writer->writeArray(fmt::format("blocks/{}/series", b), rows, h.size(), 11);
+    }
+    return list;
+}
+
 void writeJson(const std::string& path, const nlohmann::json& j) {
     const std::string tmp = path + ".tmp";
     {
@@ -68,6 +104,14 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         channel = std::make_unique<OpenChannel>(openChannelSpec(scene), scene.fluid.spacing);
         channel->initialise(initial);
     }
+    std::unique_ptr<BlockCoupling> blocks;
+    if (!scene.blocks.empty()) {
+        std::vector<Box> fixed;
+        for (const auto& sh : scene.geometry.solids) fixed.push_back(sh.box);
+        blocks = std::make_unique<BlockCoupling>(scene.blocks, fixed, scene.fluid.spacing, scene.fluid.gravity,
+                                                 scene.rigidSubsteps, scene.rigidMargin);
+        blocks->addParticles(initial);
+    }
     Solver solver(scene.fluid, std::move(initial), scene.domain);
     Metrics metrics(scene, endTime);
     std::unique_ptr<FrameWriter> writer;
@@ -80,6 +124,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     const long outputEvery = std::max(1L, static_cast<long>(std::llround(scene.outputInterval / dt)));
     auto output = [&] {
         metrics.atOutput(solver);
+        if (blocks) blocks->record(solver.time());
         if (writer) writer->write(solver.particles(), solver.time(), solver.steps());
     };
     output();
@@ -88,9 +133,11 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     auto lastReport = start;
     double particleSteps = 0.0;
     while (solver.steps() < totalSteps) {
-        solver.setBoundaryForces(metrics.samples(solver.steps() + 1));
+        // Blocks need the fluid's load every step; metrics only on their sampling steps.
+        solver.setBoundaryForces(blocks || metrics.samples(solver.steps() + 1));
         solver.step();
         particleSteps += static_cast<double>(solver.particles().size());
+        if (blocks) blocks->afterStep(solver.particles(), solver.boundaryForce(), solver.time(), dt);
         if (channel) channel->afterStep(solver.particles(), dt);
         metrics.afterStep(solver, channel.get());
         if (auto fault = solver.check()) {
@@ -141,7 +188,16 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         if (scene.channel.outlet == "level") j["outlet_crest"] = channel->crest();
     }
     metrics.finish(j, writer.get());
+    if (blocks) j["blocks"] = blockSummary(scene, *blocks, writer.get());
     res.series = metrics.series();
+    if (blocks)
+        for (std::size_t b = 0; b < blocks->count(); ++b)
+            for (const auto& h : blocks->history()[b]) {
+                res.series[fmt::format("block{}_x", b)].push_back({h.t, h.center[0]});
+                res.series[fmt::format("block{}_z", b)].push_back({h.t, h.center[kUp]});
+                res.series[fmt::format("block{}_angle", b)].push_back({h.t, h.angle});
+                res.series[fmt::format("block{}_fz", b)].push_back({h.t, h.force[kUp]});
+            }
     j["series"] = res.series;
     if (!opt.outDir.empty()) {
         std::filesystem::create_directories(opt.outDir);

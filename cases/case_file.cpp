@@ -165,6 +165,10 @@ double CaseReader::positive(const std::string& path) const {
     return v;
 }
 
+double CaseReader::positive(const std::string& path, double fallback) const {
+    return has(path) ? positive(path) : fallback;
+}
+
 double CaseReader::nonNegative(const std::string& path) const {
     const double v = number(path);
     if (v < 0.0) fail(path, fmt::format("must be >= 0 (got {})", v));

@@ -30,6 +30,7 @@ public:
     double number(const std::string& path) const;
     double number(const std::string& path, double fallback) const;
     double positive(const std::string& path) const;
+    double positive(const std::string& path, double fallback) const;
     double nonNegative(const std::string& path) const;
     double nonNegative(const std::string& path, double fallback) const;
     long integer(const std::string& path, long fallback) const;

@@ -46,6 +46,8 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     c.stopWhenSteady = in.flag("diagnostics.stop_when_steady", false);
     c.steadyTolerance = in.number("diagnostics.steady_tolerance", c.steadyTolerance);
     if (!(c.steadyTolerance > 0)) in.fail("diagnostics.steady_tolerance", "must be > 0");
+    c.eddyThreshold = in.number("diagnostics.eddy_threshold", c.eddyThreshold);
+    if (!(c.eddyThreshold > 0 && c.eddyThreshold < 1)) in.fail("diagnostics.eddy_threshold", "must lie in (0, 1)");
     if (c.tailwaterStation <= 0 || c.tailwaterStation >= c.downstreamLength)
         in.fail("diagnostics.tailwater_station", "must lie on the downstream bed (0 < x < downstream_length)");
 

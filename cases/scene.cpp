@@ -86,6 +86,58 @@ void buildDamBreak(const CaseReader& in, Scene& s) {
 
 void buildDropJet(const CaseReader& in, Scene& s);  // drop_jet.cpp
 
+namespace {
+// [[blocks]] and [rigid]: rigid blocks in any scene.
+void readBlocks(const CaseReader& in, Scene& s) {
+    const std::size_t n = in.arrayLength("blocks");
+    for (std::size_t b = 0; b < n; ++b) {
+        const std::string k = fmt::format("blocks.{}.", b);
+        BlockSpec spec;
+        spec.center = in.vec(k + "center");
+        spec.size = in.vec(k + "size");
+        if (!(spec.size.minCoeff() >= 2 * s.fluid.spacing))
+            in.fail(k + "size", "each side must hold at least two particle spacings");
+        spec.angle = in.number(k + "angle", 0.0);
+        spec.density = in.positive(k + "density");
+        spec.friction = in.nonNegative(k + "friction");
+        s.blocks.push_back(spec);
+    }
+    s.rigidSubsteps = static_cast<int>(in.integer("rigid.substeps", s.rigidSubsteps));
+    if (s.rigidSubsteps < 1) in.fail("rigid.substeps", "must be >= 1");
+    s.rigidMargin = in.number("rigid.margin", s.rigidMargin);
+    double smallest = 1e30;
+    for (const auto& b : s.blocks) smallest = std::min(smallest, b.size.minCoeff());
+    // Bullet's contact sits within the margin of the surface: 5% of a block is
+    // already 1 mm on a 2 cm block.
+    if (!(s.rigidMargin > 0) || (!s.blocks.empty() && s.rigidMargin > 0.05 * smallest))
+        in.fail("rigid.margin", fmt::format("must be > 0 and at most 5% of the smallest block side ({:.3g} m)", 0.05 * smallest));
+    s.motionThreshold = in.positive("rigid.motion_threshold", s.motionThreshold);
+    s.dislodgedFraction = in.positive("rigid.dislodged_fraction", s.dislodgedFraction);
+    s.dislodgedAngle = in.positive("rigid.dislodged_angle", s.dislodgedAngle);
+    // Blocks may touch but not overlap each other or the solids (bounding boxes).
+    auto bounds = [](const BlockSpec& b) {
+        const double c = std::abs(std::cos(b.angle)), sn = std::abs(std::sin(b.angle));
+        Vec half = Vec::Zero();
+        half[0] = 0.5 * (c * b.size[0] + sn * b.size[kUp]);
+        half[kUp] = 0.5 * (sn * b.size[0] + c * b.size[kUp]);
+        return Box{b.center - half, b.center + half};
+    };
+    auto overlap = [](const Box& a, const Box& b) {
+        const double tol = 1e-9;
+        return ((a.lo.array() < b.hi.array() - tol) && (b.lo.array() < a.hi.array() - tol)).all();
+    };
+    for (std::size_t b = 0; b < s.blocks.size(); ++b) {
+        const Box bb = bounds(s.blocks[b]);
+        for (const auto& sh : s.geometry.solids)
+            if (overlap(bb, sh.box)) in.fail(fmt::format("blocks.{}.center", b), "the block overlaps the solid '" + sh.name + "'");
+        if (!s.geometry.open.contains(bb.lo) || !s.geometry.open.contains(bb.hi))
+            in.fail(fmt::format("blocks.{}.center", b), "the block lies outside the open space");
+        for (std::size_t o = 0; o < b; ++o)
+            if (overlap(bb, bounds(s.blocks[o]))) in.fail(fmt::format("blocks.{}.center", b), fmt::format("the block overlaps block {}", o));
+    }
+}
+}  // namespace
+
 Scene buildScene(const toml::table& root) {
     CaseReader in(root);
     Scene s;
@@ -98,9 +150,24 @@ Scene buildScene(const toml::table& root) {
         buildDropJet(in, s);
     else
         in.fail("scene", fmt::format("unknown scene '{}' (hydrostatic, dam_break, drop_jet)", s.type));
+    readBlocks(in, s);
     in.rejectUnknown();
     const double re = s.fluid.influenceRatio * s.fluid.spacing;
     s.particles = buildParticles(s.geometry, s.fluid.spacing, re);
+    if (!s.blocks.empty()) {
+        // The initial water leaves the blocks' room (coupling/ adds their particles).
+        std::vector<std::uint8_t> inBlock(s.particles.size(), 0);
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            if (s.particles.kind[i] != Kind::Fluid) continue;
+            for (const auto& b : s.blocks) {
+                Vec q = s.particles.pos[i] - b.center;
+                const double c = std::cos(b.angle), sn = std::sin(b.angle);
+                const double x = c * q[0] + sn * q[kUp], z = -sn * q[0] + c * q[kUp];
+                if (std::abs(x) < 0.5 * b.size[0] && std::abs(z) < 0.5 * b.size[kUp]) inBlock[i] = 1;
+            }
+        }
+        s.particles.removeFlagged(inBlock);
+    }
     if (s.particles.count(Kind::Fluid) == 0 && s.type != "drop_jet")
         throw CaseError("the geometry leaves no fluid: every water body lies inside a solid or outside the open space");
     const Box e = extent(s.geometry);
@@ -126,6 +193,11 @@ std::string describe(const Scene& s) {
                      kMaxViscousNumber);
     o << fmt::format("Mach u_max/c       {:.3f} (u_max ~ {:.3g} m/s)\n", s.velocityScale / f.soundSpeed, s.velocityScale);
     o << fmt::format("steps              {}\n", static_cast<long>(std::llround(s.endTime / f.dt)));
+    for (std::size_t b = 0; b < s.blocks.size(); ++b) {
+        const auto& k = s.blocks[b];
+        o << fmt::format("block {}            mass {:.4g} kg/m, relative submerged density {:.3f}\n", b,
+                         k.density * k.size[0] * k.size[kUp], k.density / f.density - 1.0);
+    }
     return o.str();
 }
 

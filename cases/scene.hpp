@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include "cases/geometry.hpp"
+#include "coupling/blocks.hpp"
 #include "fluid/solver.hpp"
 
 namespace emps {
@@ -21,7 +22,8 @@ struct Channel {
     double averageWindow = 5.0;     // s, diagnostics are averaged over the last window
     double gridCell = 0.01;         // m, cell of the mean velocity grid
     bool stopWhenSteady = false;    // early stop: steady, then one averaging window
-    double steadyTolerance = 0.002; // m, largest change of the 1 s mean surface counted as steady
+    double steadyTolerance = 0.003; // m, mean change of the 2 s mean surface counted as steady
+    double eddyThreshold = 0.6366;  // |Gamma1| a local peak must exceed to be an eddy centre (2/pi)
 };
 
 struct Scene {
@@ -36,6 +38,12 @@ struct Scene {
     // Scene metrics' inputs.
     double tankWidth = 0, waterDepth = 0, columnWidth = 0;
     Channel channel;
+    std::vector<BlockSpec> blocks;  // [[blocks]]: rigid bodies (coupling/)
+    int rigidSubsteps = 10;         // Bullet steps per fluid step
+    double rigidMargin = 1e-3;      // Bullet collision margin, m
+    double motionThreshold = 1e-3;  // m: a block "moves" once displaced this far
+    double dislodgedFraction = 0.5; // of its size: displaced this far, a block is dislodged
+    double dislodgedAngle = 0.5236; // rad (30 degrees): or rotated this far
     toml::table resolved;  // the case after overrides, echoed into the output
 };
 

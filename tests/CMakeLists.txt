@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 add_executable(unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/case_file_test.cpp
-               unit/rigid_test.cpp)
+               unit/rigid_test.cpp unit/coupling_test.cpp)
 target_link_libraries(unit_tests PRIVATE emps_run emps_rigid GTest::gtest_main)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
@@ -13,7 +13,7 @@ function(emps_case_test name)
   target_compile_definitions(${name} PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 
-emps_case_test(validation_tests validation/hydrostatic_test.cpp validation/dam_break_test.cpp)
+emps_case_test(validation_tests validation/hydrostatic_test.cpp validation/dam_break_test.cpp validation/blocks_test.cpp)
 gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation)
 # Criteria that the physics does not meet today (docs/validation.md). `./emps test`
 # leaves the labels known_discrepancy and long out unless asked: ./emps test -L known_discrepancy

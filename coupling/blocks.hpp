@@ -1,0 +1,69 @@
+#pragma once
+// Two-way coupling of rigid blocks (rigid/, Bullet) with the E-MPS fluid.
+// Each block is a set of Kind::Block particles that move rigidly with it; the
+// fluid's pair forces on them, summed per block about its centre of mass, are
+// the load Bullet integrates, and Bullet's new pose moves the particles.
+#include <memory>
+#include <vector>
+
+#include "fluid/particles.hpp"
+#include "fluid/solver.hpp"
+#include "rigid/world.hpp"
+
+namespace emps {
+
+struct BlockSpec {
+    Vec center;             // m
+    Vec size;               // width, height, m
+    double angle = 0;       // rad
+    double density = 2300;  // kg/m^3
+    double friction = 0.6;
+};
+
+struct BlockSample {
+    double t;
+    Vec center;
+    double angle;
+    Vec velocity;
+    double angularVelocity;
+    Vec force;      // fluid force, N/m
+    double torque;  // fluid torque about the centre of mass, N m/m
+    bool contact;
+};
+
+class BlockCoupling {
+public:
+    // fixed: the scene's solid shapes, which Bullet sees as static boxes.
+    BlockCoupling(const std::vector<BlockSpec>& blocks, const std::vector<Box>& fixed, double spacing,
+                  const Vec& gravity, int substeps, double margin);
+    ~BlockCoupling();
+    // Appends every block's particles (a lattice of spacing d filling the block).
+    void addParticles(Particles& p);
+    // True where p lies inside a block (the initial water leaves them out).
+    bool inside(const Vec& p) const;
+    // After a fluid step: load from the boundary forces, Bullet step, rigid move.
+    void afterStep(Particles& p, const std::vector<Vec>& boundaryForce, double time, double dt);
+    void record(double time);  // appends a sample per block (at output times)
+
+    std::size_t count() const { return specs_.size(); }
+    const std::vector<BlockSpec>& specs() const { return specs_; }
+    const std::vector<std::vector<BlockSample>>& history() const { return history_; }
+    // Per block: the load of the last step.
+    const std::vector<Vec>& lastForce() const { return force_; }
+
+private:
+    void place(Particles& p) const;
+
+    std::vector<BlockSpec> specs_;
+    double d_;
+    int substeps_;
+    std::unique_ptr<rigid::World> world_;
+    std::vector<int> bodies_;
+    std::vector<std::vector<Vec>> local_;  // particle offsets in each block's frame
+    std::vector<std::int64_t> firstId_;
+    std::vector<Vec> force_;
+    std::vector<double> torque_;
+    std::vector<std::vector<BlockSample>> history_;
+};
+
+}  // namespace emps

@@ -1,0 +1,61 @@
+// The coupling layer: fluid forces on block particles become a load about
+// the block's centre of mass, and Bullet's motion moves the particles rigidly.
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "coupling/blocks.hpp"
+
+using namespace emps;
+
+namespace {
+Vec v2(double x, double z) {
+    Vec v = Vec::Zero();
+    v[0] = x;
+    v[kUp] = z;
+    return v;
+}
+}  // namespace
+
+TEST(Coupling, KnownLoadGivesForceTorqueAndRigidMotion) {
+    const double d = 0.01;
+    BlockSpec spec{v2(0.3, 0.5), v2(0.06, 0.04), 0.0, 2000.0, 0.5};
+    BlockCoupling bc({spec}, {}, d, v2(0, 0), 1, 1e-3);
+    Particles p;
+    bc.addParticles(p);
+    ASSERT_EQ(p.size(), 6u * 4u);
+    // A known load per particle: uniform push (fx0, fz0) plus a vertical
+    // shear c (x - xc), whose net force is zero and torque c sum (x - xc)^2.
+    const double fx0 = 0.2, fz0 = -0.1, c = 30.0;
+    std::vector<Vec> f(p.size());
+    double sumX2 = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double dx = p.pos[i][0] - spec.center[0];
+        f[i] = v2(fx0, fz0 + c * dx);
+        sumX2 += dx * dx;
+    }
+    const double dt = 1e-4;
+    bc.afterStep(p, f, 0.0, dt);
+    const Vec F = bc.lastForce()[0];
+    EXPECT_NEAR(F[0], 24 * fx0, 1e-12);
+    EXPECT_NEAR(F[kUp], 24 * fz0, 1e-10);
+    bc.record(dt);
+    const auto& s = bc.history()[0].back();
+    EXPECT_NEAR(s.torque, c * sumX2, 1e-12);
+    // Newton for the rigid body (mass and inertia per metre of width).
+    const double m = 2000 * 0.06 * 0.04, inertia = m * (0.06 * 0.06 + 0.04 * 0.04) / 12;
+    EXPECT_NEAR(s.velocity[0], F[0] / m * dt, 1e-12);
+    EXPECT_NEAR(s.angularVelocity, c * sumX2 / inertia * dt, 1e-9);
+    // Every particle moves with the rigid velocity v + omega x r.
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec r = p.pos[i] - s.center;
+        EXPECT_NEAR(p.vel[i][0], s.velocity[0] - s.angularVelocity * r[kUp], 1e-12);
+        EXPECT_NEAR(p.vel[i][kUp], s.velocity[kUp] + s.angularVelocity * r[0], 1e-12);
+    }
+}
+
+TEST(Coupling, InsideTestFollowsTheRotatedBlock) {
+    BlockSpec spec{v2(0, 0), v2(0.1, 0.02), M_PI / 2, 2000.0, 0.5};  // stood on end
+    BlockCoupling bc({spec}, {}, 0.01, v2(0, -9.81), 1, 1e-3);
+    EXPECT_TRUE(bc.inside(v2(0.0, 0.04)));
+    EXPECT_FALSE(bc.inside(v2(0.04, 0.0)));
+}
