@@ -76,9 +76,9 @@ DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
     blockSum_.assign(static_cast<std::size_t>(nBins_), 0.0);
     grid_.cell = scene.channel.gridCell;
     grid_.x0 = -ch_.upstreamLength;
-    grid_.z0 = 0.0;
+    grid_.z0 = -ch_.bedDrop;
     grid_.nx = static_cast<int>(std::ceil((ch_.downstreamLength + ch_.upstreamLength) / grid_.cell));
-    grid_.nz = static_cast<int>(std::ceil(ch_.wallHeight / grid_.cell));
+    grid_.nz = static_cast<int>(std::ceil((ch_.wallHeight + ch_.bedDrop) / grid_.cell));
     const std::size_t cells = static_cast<std::size_t>(grid_.nx * grid_.nz);
     gu_.assign(cells, 0.0);
     gw_.assign(cells, 0.0);
@@ -87,7 +87,7 @@ DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
 
 // Bed elevation: the top of the highest solid shape under x that is not a wall.
 double DropJetDiagnostics::bedAt(double x) const {
-    double bed = 0.0;
+    double bed = -ch_.bedDrop;
     for (const auto& s : scene_.geometry.solids)
         if (s.box.lo[0] < x && x < s.box.hi[0] && s.box.hi[kUp] < ch_.wallHeight - 1e-9) bed = std::max(bed, s.box.hi[kUp]);
     return bed;

@@ -57,7 +57,18 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     g.wallThickness = t;
     // Named shapes: the raised upstream bed ends in the step face at x = 0.
     g.solids.push_back({"channel.step", box2(xu - t, -t, 0.0, c.stepHeight)});
-    g.solids.push_back({"channel.bed", box2(0.0, -t, xd, 0.0)});
+    // Bed protection: an apron (fixed bed at z = 0) below the drop, and the
+    // degraded bed beyond it lowered by bed_drop (a second, downward step).
+    c.apronLength = in.nonNegative("channel.apron_length", 0.0);
+    c.bedDrop = in.nonNegative("channel.bed_drop", 0.0);
+    if (c.bedDrop > 0 && !(c.apronLength > 0 && c.apronLength < xd))
+        in.fail("channel.apron_length", "a lowered bed needs an apron shorter than the downstream channel");
+    if (c.bedDrop > 0) {
+        g.solids.push_back({"channel.apron", box2(0.0, -c.bedDrop - t, c.apronLength, 0.0)});
+        g.solids.push_back({"channel.lowered_bed", box2(c.apronLength, -c.bedDrop - t, xd, -c.bedDrop)});
+    } else {
+        g.solids.push_back({"channel.bed", box2(0.0, -t, xd, 0.0)});
+    }
     g.solids.push_back({"channel.inlet_wall", box2(xu - t, c.stepHeight, xu, c.wallHeight)});
     double pondEnd = xd;
     if (c.outlet == "sill") {
@@ -79,10 +90,10 @@ void buildDropJet(const CaseReader& in, Scene& s) {
         in.fail("outlet.type", fmt::format("must be \"sill\" or \"level\" (got \"{}\")", c.outlet));
     }
     // Open space runs past the channel end, where leaving particles are removed.
-    g.open = box2(xu, 0.0, xd + 4 * d, c.wallHeight);
+    g.open = box2(xu, -c.bedDrop, xd + 4 * d, c.wallHeight);
     // Initial water: the inflow's depth over the upstream bed and a still pond.
     g.water.push_back(box2(xu, c.stepHeight, 0.0, c.stepHeight + c.inflowDepth));
-    if (initialTailwater > 0) g.water.push_back(box2(0.0, 0.0, pondEnd, initialTailwater));
+    if (initialTailwater > 0) g.water.push_back(box2(0.0, -c.bedDrop, pondEnd, initialTailwater));
     s.velocityScale = std::sqrt(c.inflowVelocity * c.inflowVelocity +
                                 2.0 * std::abs(s.fluid.gravity[kUp]) * (c.stepHeight + c.inflowDepth));
 }

@@ -13,6 +13,7 @@ namespace emps {
 // Open-channel boundaries of the drop-jet scene (filled for scene = "drop_jet").
 struct Channel {
     double upstreamLength = 0, downstreamLength = 0, stepHeight = 0, wallHeight = 0;
+    double apronLength = 0, bedDrop = 0;  // bed protection apron, and the lowered bed beyond it
     double inflowDepth = 0, inflowVelocity = 0;
     int bufferLayers = 4;
     std::string outlet;        // "sill" or "level"

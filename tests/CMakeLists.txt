@@ -1,8 +1,9 @@
 include(GoogleTest)
 
 add_executable(unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/case_file_test.cpp
-               unit/rigid_test.cpp unit/coupling_test.cpp)
+               unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp)
 target_link_libraries(unit_tests PRIVATE emps_run emps_rigid GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Tests that run cases find them (and ../shared/data) through EMPS_SOURCE_DIR.
@@ -22,3 +23,6 @@ gtest_discover_tests(validation_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREF
 
 emps_case_test(regression_tests regression/regression_test.cpp)
 gtest_discover_tests(regression_tests PROPERTIES LABELS regression)
+
+emps_case_test(long_tests validation/drop_jet_long_test.cpp)
+gtest_discover_tests(long_tests PROPERTIES LABELS long TIMEOUT 3600)
