@@ -7,13 +7,11 @@
 #include <fstream>
 #include <memory>
 #include <spdlog/spdlog.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "app/output.hpp"
 #include "coupling/blocks.hpp"
 #include "fluid/open_channel.hpp"
+#include "fluid/parallel.hpp"
 
 namespace emps {
 
@@ -179,9 +177,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     j["wall_seconds"] = wall;
     j["particle_steps_per_second"] = wall > 0 ? particleSteps / wall : 0.0;
     j["neighbour_rebuilds"] = solver.neighbourRebuilds();
-#ifdef _OPENMP
-    j["threads"] = omp_get_max_threads();
-#endif
+    j["threads"] = threadCount();
     if (channel) {
         j["inflow_particles_added"] = channel->added();
         j["outflow_particles_removed"] = channel->removed();

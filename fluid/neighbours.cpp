@@ -2,9 +2,7 @@
 
 #include <algorithm>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "fluid/parallel.hpp"
 
 namespace emps {
 
@@ -73,20 +71,14 @@ void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
     const std::size_t n = pos.size();
     const double r2 = radius * radius;
     out.offset.assign(n + 1, 0);
-    int nThreads = 1;
-#ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-#endif
+    const int nThreads = threadCount();
     // Each thread fills its own contiguous block of rows, then the blocks are
     // concatenated in thread order: one search pass, deterministic output.
     auto& local = out.scratch;
     local.resize(static_cast<std::size_t>(nThreads));
 #pragma omp parallel num_threads(nThreads)
     {
-        int t = 0;
-#ifdef _OPENMP
-        t = omp_get_thread_num();
-#endif
+        const int t = threadIndex();
         auto& buf = local[static_cast<std::size_t>(t)];
         std::size_t used = 0;  // buf keeps its size between calls: no clearing, no zero-fill
         const std::size_t chunk = (n + nThreads - 1) / nThreads;

@@ -6,9 +6,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "fluid/parallel.hpp"
 
 namespace emps {
 
@@ -136,17 +134,11 @@ void Solver::forcesOnBoundary(bool viscousPart) {
     const double vol = std::pow(prm_.spacing, kDim);
     const double cP = vol * kDim / ref_.n0Grad;
     const double cV = prm_.density * vol * prm_.viscosity * 2.0 * kDim / (ref_.lambda0 * ref_.n0);
-    int nThreads = 1;
-#ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-#endif
+    const int nThreads = threadCount();
     forceScratch_.resize(static_cast<std::size_t>(nThreads));
 #pragma omp parallel num_threads(nThreads)
     {
-        int t = 0;
-#ifdef _OPENMP
-        t = omp_get_thread_num();
-#endif
+        const int t = threadIndex();
         auto& buf = forceScratch_[static_cast<std::size_t>(t)];
         buf.assign(n, Vec::Zero());
 #pragma omp for schedule(static)
