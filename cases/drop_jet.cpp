@@ -56,11 +56,11 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     auto& g = s.geometry;
     g.wallThickness = t;
     // Named shapes: the raised upstream bed ends in the step face at x = 0.
-    g.solids.push_back({"channel.step", box2(xu - t, -t, 0.0, c.stepHeight)});
-    // Bed protection: an apron (fixed bed at z = 0) below the drop, and the
-    // degraded bed beyond it lowered by bed_drop (a second, downward step).
     c.apronLength = in.nonNegative("channel.apron_length", 0.0);
     c.bedDrop = in.nonNegative("channel.bed_drop", 0.0);
+    g.solids.push_back({"channel.step", box2(xu - t, -c.bedDrop - t, 0.0, c.stepHeight)});
+    // Bed protection: an apron (fixed bed at z = 0) below the drop, and the
+    // degraded bed beyond it lowered by bed_drop (a second, downward step).
     if (c.bedDrop > 0 && !(c.apronLength > 0 && c.apronLength < xd))
         in.fail("channel.apron_length", "a lowered bed needs an apron shorter than the downstream channel");
     if (c.bedDrop > 0) {
@@ -77,13 +77,14 @@ void buildDropJet(const CaseReader& in, Scene& s) {
         c.sillX = in.number("outlet.sill_x");
         if (c.sillX <= c.tailwaterStation || c.sillX + c.sillLength >= xd)
             in.fail("outlet.sill_x", "the sill must lie between the tailwater station and the channel end");
-        g.solids.push_back({"outlet.sill", box2(c.sillX, 0.0, c.sillX + c.sillLength, c.sillHeight)});
+        // On the bed at the sill (the lowered bed, where there is one).
+        g.solids.push_back({"outlet.sill", box2(c.sillX, -c.bedDrop, c.sillX + c.sillLength, c.sillHeight - c.bedDrop)});
         pondEnd = c.sillX;
     } else if (c.outlet == "level") {
         c.targetDepth = in.positive("outlet.target_depth");
         c.sillLength = in.positive("outlet.sink_length");  // length of the sink zone before the end wall
         if (c.targetDepth >= c.wallHeight) in.fail("outlet.target_depth", "must be below channel.wall_height");
-        g.solids.push_back({"outlet.end_wall", box2(xd, -t, xd + t, c.wallHeight)});
+        g.solids.push_back({"outlet.end_wall", box2(xd, -c.bedDrop - t, xd + t, c.wallHeight)});
         if (xd - c.sillLength <= c.tailwaterStation) in.fail("outlet.sink_length", "reaches the tailwater station");
         pondEnd = xd - c.sillLength;
     } else {

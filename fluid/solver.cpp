@@ -167,6 +167,7 @@ void Solver::step() {
     viscosityAndGravity();
     if (prm_.boundaryForces) forcesOnBoundary(true);
     const double maxMove = predict();
+    lastMaxMove_ = maxMove;
     // Relative displacement of a pair is at most 2 maxMove; past the skin, search again at r*.
     if (2.0 * maxMove > prm_.skin * re_) {
         cells_.build(grid_, p_.pos);  // no permutation here: u* and a are indexed as now
@@ -187,6 +188,12 @@ std::optional<Fault> Solver::check() const {
 #pragma omp parallel for schedule(static) reduction(min : bad)
     for (std::size_t i = 0; i < n; ++i)
         if (!p_.pos[i].allFinite() || !p_.vel[i].allFinite() || !domain_.contains(p_.pos[i])) bad = std::min(bad, i);
+    // Velocity CFL: a particle that crosses half a spacing in one step has
+    // outrun the pressure that should stop it; the scheme is about to fail.
+    if (bad == n && lastMaxMove_ > kMaxMoveFraction * prm_.spacing)
+        return Fault{fmt::format("velocity CFL exceeded: a particle moved {:.3g} d in one step (limit {})",
+                                 lastMaxMove_ / prm_.spacing, kMaxMoveFraction),
+                     0};
     if (bad == n) return std::nullopt;
     const Vec& x = p_.pos[bad];
     if (!x.allFinite() || !p_.vel[bad].allFinite())

@@ -77,6 +77,8 @@ private:
     double time_ = 0.0;
     long steps_ = 0;
     long rebuilds_ = 0;
+    double lastMaxMove_ = 0;  // largest |dt u*| of the last step
+    static constexpr double kMaxMoveFraction = 0.5;
     Grid grid_;
     CellList cells_;
     NeighbourList nl_;

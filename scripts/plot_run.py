@@ -92,6 +92,29 @@ def dam_break(out, s, h5):
     fig.savefig(os.path.join(out, "front.png"), dpi=120)
 
 
+def blocks(out, s, h5):
+    """Block trajectories and the fluid force on each block against time."""
+    if "blocks" not in h5:
+        return
+    fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    for name in sorted(h5["blocks"].keys(), key=int):
+        a = h5["blocks"][name]["series"][:]
+        t = a[:, 0]
+        ax1.plot(t, 1000 * np.hypot(a[:, 1] - a[0, 1], a[:, 2] - a[0, 2]), label=f"block {name}")
+        ax2.plot(t, np.degrees(a[:, 3] - a[0, 3]))
+        ax3.plot(t, a[:, 8], label=f"block {name} Fz")
+        ax3.plot(t, a[:, 7], "--", color=ax3.lines[-1].get_color(), lw=0.8)
+    ax1.set_ylabel("displacement (mm)")
+    ax2.set_ylabel("rotation (deg)")
+    ax3.set_ylabel("fluid force (N/m)\nsolid Fz, dashed Fx")
+    ax3.set_xlabel("t (s)")
+    ax1.legend(fontsize=7, ncol=3)
+    ax1.set_title("Blocks")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "blocks.png"), dpi=120)
+    plt.close(fig)
+
+
 def main(out):
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
@@ -114,6 +137,7 @@ def main(out):
             import plot_drop_jet
 
             plot_drop_jet.plot(out, s, h5)
+        blocks(out, s, h5)
     print(f"plots written to {out}")
 
 

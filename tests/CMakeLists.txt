@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 add_executable(unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/case_file_test.cpp
-               unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp)
+               unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp unit/fault_test.cpp)
 target_link_libraries(unit_tests PRIVATE emps_run emps_rigid GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)

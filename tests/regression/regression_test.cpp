@@ -8,6 +8,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
+#include "fluid/parallel.hpp"
 #include "support.hpp"
 
 using namespace emps;
@@ -103,4 +104,21 @@ TEST(Regression, DropJetLevelOutletCoarse) {
     ASSERT_EQ(r.status, "ok");
     EXPECT_NEAR(r.summary["tailwater_depth"].get<double>(), r.summary["target_depth"].get<double>(), 0.003);
     EXPECT_NEAR(r.summary["discharge_out"].get<double>() / r.summary["discharge_in"].get<double>(), 1.0, 0.03);
+}
+
+// Deterministic results: the same case twice, and at 1 and 2 threads, gives
+// the same series to the last bit (rows are built and summed in a fixed
+// order). Holds for the fluid alone; the boundary-force sums that blocks and
+// some metrics use add one partial sum per thread, so there results are
+// deterministic for a given thread count only.
+TEST(Regression, DeterministicAcrossRunsAndThreadCounts) {
+    const Regression c{"", "dam_break.toml", {"particles.spacing=0.005", "time.dt=1e-4", "time.output_interval=0.01"}, 0.1};
+    const int saved = threadCount();
+    omp_set_num_threads(1);
+    const RunResult one = run(c);
+    omp_set_num_threads(2);
+    const RunResult two = run(c), again = run(c);
+    omp_set_num_threads(saved);
+    EXPECT_EQ(two.series, again.series);
+    EXPECT_EQ(one.series, two.series);
 }

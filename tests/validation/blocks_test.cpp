@@ -30,3 +30,37 @@ TEST(FloatingBlock, DraftIsDensityRatioTimesHeight) {
         EXPECT_NEAR(draft(r), expected, 0.05 * expected) << "block density " << rho;
     }
 }
+
+namespace {
+const RunResult& resting() {
+    static const RunResult r = cases_test::runCase("resting_block.toml");
+    return r;
+}
+}  // namespace
+
+// A concrete block on the bed of a still tank stays put: displacement under
+// 1% of its size (issue 4) over the 3 s run, while the tank's start-up waves
+// (the column settles from an uncompressed lattice) wash over it.
+TEST(RestingBlock, StaysPut) {
+    const RunResult& r = resting();
+    ASSERT_EQ(r.status, "ok");
+    const auto& b = r.summary["blocks"][0];
+    EXPECT_LT(b["max_displacement"].get<double>(), 0.01 * 0.04) << b.dump();
+    EXPECT_LT(b["max_rotation"].get<double>(), 0.01);
+}
+
+// The issue asks that the resting block feel a vertical fluid force equal to
+// its buoyancy (rho g V) within 5%. On an impermeable bed the water cannot
+// reach the block's underside: the fluid pushes on its top and sides only, so
+// the model gives a net downward force instead (docs/validation.md). Kept as
+// the stated criterion, label known_discrepancy.
+TEST(RestingBlockKnownDiscrepancy, VerticalFluidForceIsBuoyancy) {
+    const RunResult& r = resting();
+    const auto& fz = r.series.at("block0_fz");
+    double sum = 0;
+    int n = 0;
+    for (const auto& [t, v] : fz)
+        if (t >= 1.5) sum += v, ++n;
+    const double buoyancy = 1000 * 9.81 * 0.08 * 0.04;
+    EXPECT_NEAR(sum / n, buoyancy, 0.05 * buoyancy);
+}
