@@ -32,6 +32,7 @@ OpenChannelSpec openChannelSpec(const Scene& s) {
         o.sinkX0 = c.downstreamLength - c.sillLength;
         o.sinkX1 = c.downstreamLength;
         o.stationX = c.tailwaterStation;
+        o.stationBed = c.bedDrop > 0 && c.tailwaterStation > c.apronLength ? -c.bedDrop : 0.0;
     }
     return o;
 }
@@ -135,7 +136,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         solver.setBoundaryForces(blocks || metrics.samples(solver.steps() + 1));
         solver.step();
         particleSteps += static_cast<double>(solver.particles().size());
-        if (blocks) blocks->afterStep(solver.particles(), solver.boundaryForce(), solver.time(), dt);
+        if (blocks) blocks->afterStep(solver.particles(), solver.boundaryForce(), dt);
         if (channel) channel->afterStep(solver.particles(), dt);
         metrics.afterStep(solver, channel.get());
         if (auto fault = solver.check()) {

@@ -83,8 +83,7 @@ void BlockCoupling::place(Particles& p) const {
     }
 }
 
-void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double time, double dt) {
-    (void)time;
+void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt) {
     std::fill(force_.begin(), force_.end(), Vec::Zero());
     std::fill(torque_.begin(), torque_.end(), 0.0);
     std::vector<Vec> centre;

@@ -42,7 +42,7 @@ public:
     // True where p lies inside a block (the initial water leaves them out).
     bool inside(const Vec& p) const;
     // After a fluid step: load from the boundary forces, Bullet step, rigid move.
-    void afterStep(Particles& p, const std::vector<Vec>& boundaryForce, double time, double dt);
+    void afterStep(Particles& p, const std::vector<Vec>& boundaryForce, double dt);
     void record(double time);  // appends a sample per block (at output times)
 
     std::size_t count() const { return specs_.size(); }

@@ -34,7 +34,7 @@ TEST(Coupling, KnownLoadGivesForceTorqueAndRigidMotion) {
         sumX2 += dx * dx;
     }
     const double dt = 1e-4;
-    bc.afterStep(p, f, 0.0, dt);
+    bc.afterStep(p, f, dt);
     const Vec F = bc.lastForce()[0];
     EXPECT_NEAR(F[0], 24 * fx0, 1e-12);
     EXPECT_NEAR(F[kUp], 24 * fz0, 1e-10);
