@@ -52,6 +52,14 @@ void applyOverride(toml::table& root, const std::string& assignment) {
     if (eq == std::string::npos || eq == 0)
         throw CaseError(fmt::format("--set '{}': expected KEY=VALUE", assignment));
     const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+    // "blocks.*.density=1500": the same assignment for every element of the array.
+    if (const auto star = key.find(".*."); star != std::string::npos) {
+        const std::string head = key.substr(0, star), tail = key.substr(star + 3);
+        toml::node* arr = root.at_path(head).node();
+        if (!arr || !arr->is_array()) throw CaseError(fmt::format("--set '{}': '{}' is not an array", key, head));
+        for (std::size_t i = 0; i < arr->as_array()->size(); ++i) applyOverride(root, fmt::format("{}.{}.{}={}", head, i, tail, value));
+        return;
+    }
     // The value is read as TOML (numbers, booleans, arrays, quoted strings); bare words are strings.
     toml::table parsed;
     try {

@@ -85,6 +85,7 @@ TEST(CaseFile, OverridesSetNestedKeysAndArrayElements) {
     EXPECT_DOUBLE_EQ(s.fluid.spacing, 0.01);
     EXPECT_DOUBLE_EQ(s.fluid.gravity[kUp], -9.80665);
     EXPECT_THROW(applyOverride(t, "gravity.5=1"), CaseError);
+    EXPECT_THROW(applyOverride(t, "tank.*.width=1"), CaseError);  // not an array
     EXPECT_THROW(applyOverride(t, "novalue"), CaseError);
     // A key the scene does not know is refused once the case is built.
     applyOverride(t, "fluid.colour=\"blue\"");
