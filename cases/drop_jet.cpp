@@ -9,14 +9,6 @@
 
 namespace emps {
 
-namespace {
-Box box2(double x0, double z0, double x1, double z1) {
-    Vec lo = Vec::Zero(), hi = Vec::Zero();
-    lo[0] = x0, lo[kUp] = z0, hi[0] = x1, hi[kUp] = z1;
-    return {lo, hi};
-}
-}  // namespace
-
 void buildDropJet(const CaseReader& in, Scene& s) {
     Channel& c = s.channel;
     const double d = s.fluid.spacing;
@@ -58,18 +50,18 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     // Named shapes: the raised upstream bed ends in the step face at x = 0.
     c.apronLength = in.nonNegative("channel.apron_length", 0.0);
     c.bedDrop = in.nonNegative("channel.bed_drop", 0.0);
-    g.solids.push_back({"channel.step", box2(xu - t, -c.bedDrop - t, 0.0, c.stepHeight)});
+    g.solids.push_back({"channel.step", planeBox(xu - t, -c.bedDrop - t, 0.0, c.stepHeight)});
     // Bed protection: an apron (fixed bed at z = 0) below the drop, and the
     // degraded bed beyond it lowered by bed_drop (a second, downward step).
     if (c.bedDrop > 0 && !(c.apronLength > 0 && c.apronLength < xd))
         in.fail("channel.apron_length", "a lowered bed needs an apron shorter than the downstream channel");
     if (c.bedDrop > 0) {
-        g.solids.push_back({"channel.apron", box2(0.0, -c.bedDrop - t, c.apronLength, 0.0)});
-        g.solids.push_back({"channel.lowered_bed", box2(c.apronLength, -c.bedDrop - t, xd, -c.bedDrop)});
+        g.solids.push_back({"channel.apron", planeBox(0.0, -c.bedDrop - t, c.apronLength, 0.0)});
+        g.solids.push_back({"channel.lowered_bed", planeBox(c.apronLength, -c.bedDrop - t, xd, -c.bedDrop)});
     } else {
-        g.solids.push_back({"channel.bed", box2(0.0, -t, xd, 0.0)});
+        g.solids.push_back({"channel.bed", planeBox(0.0, -t, xd, 0.0)});
     }
-    g.solids.push_back({"channel.inlet_wall", box2(xu - t, c.stepHeight, xu, c.wallHeight)});
+    g.solids.push_back({"channel.inlet_wall", planeBox(xu - t, c.stepHeight, xu, c.wallHeight)});
     double pondEnd = xd;
     if (c.outlet == "sill") {
         c.sillHeight = in.positive("outlet.sill_height");
@@ -78,23 +70,23 @@ void buildDropJet(const CaseReader& in, Scene& s) {
         if (c.sillX <= c.tailwaterStation || c.sillX + c.sillLength >= xd)
             in.fail("outlet.sill_x", "the sill must lie between the tailwater station and the channel end");
         // On the bed at the sill (the lowered bed, where there is one).
-        g.solids.push_back({"outlet.sill", box2(c.sillX, -c.bedDrop, c.sillX + c.sillLength, c.sillHeight - c.bedDrop)});
+        g.solids.push_back({"outlet.sill", planeBox(c.sillX, -c.bedDrop, c.sillX + c.sillLength, c.sillHeight - c.bedDrop)});
         pondEnd = c.sillX;
     } else if (c.outlet == "level") {
         c.targetDepth = in.positive("outlet.target_depth");
         c.sillLength = in.positive("outlet.sink_length");  // length of the sink zone before the end wall
         if (c.targetDepth >= c.wallHeight) in.fail("outlet.target_depth", "must be below channel.wall_height");
-        g.solids.push_back({"outlet.end_wall", box2(xd, -c.bedDrop - t, xd + t, c.wallHeight)});
+        g.solids.push_back({"outlet.end_wall", planeBox(xd, -c.bedDrop - t, xd + t, c.wallHeight)});
         if (xd - c.sillLength <= c.tailwaterStation) in.fail("outlet.sink_length", "reaches the tailwater station");
         pondEnd = xd - c.sillLength;
     } else {
         in.fail("outlet.type", fmt::format("must be \"sill\" or \"level\" (got \"{}\")", c.outlet));
     }
     // Open space runs past the channel end, where leaving particles are removed.
-    g.open = box2(xu, -c.bedDrop, xd + 4 * d, c.wallHeight);
+    g.open = planeBox(xu, -c.bedDrop, xd + 4 * d, c.wallHeight);
     // Initial water: the inflow's depth over the upstream bed and a still pond.
-    g.water.push_back(box2(xu, c.stepHeight, 0.0, c.stepHeight + c.inflowDepth));
-    if (initialTailwater > 0) g.water.push_back(box2(0.0, -c.bedDrop, pondEnd, initialTailwater));
+    g.water.push_back(planeBox(xu, c.stepHeight, 0.0, c.stepHeight + c.inflowDepth));
+    if (initialTailwater > 0) g.water.push_back(planeBox(0.0, -c.bedDrop, pondEnd, initialTailwater));
     s.velocityScale = std::sqrt(c.inflowVelocity * c.inflowVelocity +
                                 2.0 * std::abs(s.fluid.gravity[kUp]) * (c.stepHeight + c.inflowDepth));
 }

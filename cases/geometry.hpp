@@ -22,6 +22,14 @@ struct Geometry {
     double wallThickness = 0; // of the shapes the builders make, m
 };
 
+// A box spanning x0..x1 streamwise and z0..z1 vertically (other axes zero):
+// the scene builders' shapes live in the x-z plane.
+inline Box planeBox(double x0, double z0, double x1, double z1) {
+    Vec lo = Vec::Zero(), hi = Vec::Zero();
+    lo[0] = x0, lo[kUp] = z0, hi[0] = x1, hi[kUp] = z1;
+    return {lo, hi};
+}
+
 // Solid lattice points within r_e of open space become Wall (they carry a
 // pressure), those within r_e of a Wall become Dummy (they complete its
 // support), the rest are dropped. Water points inside the open space become Fluid.

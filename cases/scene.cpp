@@ -16,12 +16,6 @@ constexpr double kMaxAcousticCfl = 0.5;
 // Viscous number nu dt / d^2: explicit diffusion with the MPS Laplacian is stable below ~1/(2 dim).
 constexpr double kMaxViscousNumber = 1.0 / (2.0 * kDim);
 
-Box box2(double x0, double z0, double x1, double z1) {
-    Vec lo = Vec::Zero(), hi = Vec::Zero();
-    lo[0] = x0, lo[kUp] = z0, hi[0] = x1, hi[kUp] = z1;
-    return {lo, hi};
-}
-
 void readCommon(const CaseReader& in, Scene& s) {
     s.name = in.text("name");
     s.type = in.text("scene");
@@ -58,10 +52,10 @@ void addTank(const CaseReader& in, Scene& s) {
     const double t = thicknessFor(s.fluid);
     auto& g = s.geometry;
     g.wallThickness = t;
-    g.solids.push_back({"tank.bottom", box2(-t, -t, w + t, 0.0)});
-    g.solids.push_back({"tank.left", box2(-t, 0.0, 0.0, h)});
-    g.solids.push_back({"tank.right", box2(w, 0.0, w + t, h)});
-    g.open = box2(0.0, 0.0, w, h);
+    g.solids.push_back({"tank.bottom", planeBox(-t, -t, w + t, 0.0)});
+    g.solids.push_back({"tank.left", planeBox(-t, 0.0, 0.0, h)});
+    g.solids.push_back({"tank.right", planeBox(w, 0.0, w + t, h)});
+    g.open = planeBox(0.0, 0.0, w, h);
     s.tankWidth = w;
 }
 
@@ -69,7 +63,7 @@ void buildHydrostatic(const CaseReader& in, Scene& s) {
     addTank(in, s);
     s.waterDepth = in.positive("water.depth");
     if (s.waterDepth > s.geometry.open.hi[kUp]) in.fail("water.depth", "must not exceed tank.height");
-    s.geometry.water.push_back(box2(0.0, 0.0, s.tankWidth, s.waterDepth));
+    s.geometry.water.push_back(planeBox(0.0, 0.0, s.tankWidth, s.waterDepth));
     s.velocityScale = std::sqrt(2.0 * std::abs(s.fluid.gravity[kUp]) * s.waterDepth);
 }
 
@@ -79,7 +73,7 @@ void buildDamBreak(const CaseReader& in, Scene& s) {
     const double h = in.positive("column.height");
     if (s.columnWidth >= s.tankWidth) in.fail("column.width", "must be less than tank.width");
     if (h > s.geometry.open.hi[kUp]) in.fail("column.height", "must not exceed tank.height");
-    s.geometry.water.push_back(box2(0.0, 0.0, s.columnWidth, h));
+    s.geometry.water.push_back(planeBox(0.0, 0.0, s.columnWidth, h));
     s.velocityScale = std::sqrt(2.0 * std::abs(s.fluid.gravity[kUp]) * h);
 }
 }  // namespace
