@@ -139,15 +139,13 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         if (blocks) blocks->afterStep(solver.particles(), solver.boundaryForce(), dt);
         if (channel) channel->afterStep(solver.particles(), dt);
         metrics.afterStep(solver, channel.get());
-        if (auto fault = solver.check()) {
+        // A blow-up or a signal ends the run with a last frame and a status that says why.
+        if (auto fault = solver.check())
             res.status = fmt::format("blow-up at step {} (t = {:.6g} s): {}", solver.steps(), solver.time(), fault->cause);
-            spdlog::error("{}", res.status);
-            output();
-            break;
-        }
-        if (gSignal) {
+        else if (gSignal)
             res.status = fmt::format("interrupted by signal {} at step {} (t = {:.6g} s)", gSignal.load(), solver.steps(), solver.time());
-            spdlog::warn("{}", res.status);
+        if (res.status != "ok") {
+            spdlog::error("{}", res.status);
             output();
             break;
         }

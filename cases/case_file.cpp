@@ -19,8 +19,11 @@ bool isIndex(const std::string& s) {
     return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+constexpr const char* kFromSet = "--set";
+
 std::string lineOf(const toml::node& n) {
     const auto& src = n.source();
+    if (src.path && *src.path == kFromSet) return " (from --set)";
     return src.begin.line ? fmt::format(" (line {})", src.begin.line) : std::string{};
 }
 }  // namespace
@@ -63,7 +66,7 @@ void applyOverride(toml::table& root, const std::string& assignment) {
     // The value is read as TOML (numbers, booleans, arrays, quoted strings); bare words are strings.
     toml::table parsed;
     try {
-        parsed = toml::parse("v = " + value);
+        parsed = toml::parse("v = " + value, std::string_view(kFromSet));
     } catch (const toml::parse_error&) {
         parsed = toml::table{{"v", value}};
     }

@@ -87,9 +87,15 @@ TEST(CaseFile, OverridesSetNestedKeysAndArrayElements) {
     EXPECT_THROW(applyOverride(t, "gravity.5=1"), CaseError);
     EXPECT_THROW(applyOverride(t, "tank.*.width=1"), CaseError);  // not an array
     EXPECT_THROW(applyOverride(t, "novalue"), CaseError);
-    // A key the scene does not know is refused once the case is built.
+    // A key the scene does not know is refused once the case is built, and
+    // the message says where it came from.
     applyOverride(t, "fluid.colour=\"blue\"");
-    EXPECT_THROW(buildScene(t), CaseError);
+    try {
+        buildScene(t);
+        FAIL();
+    } catch (const CaseError& e) {
+        EXPECT_NE(std::string(e.what()).find("'fluid.colour' (from --set)"), std::string::npos) << e.what();
+    }
 }
 
 TEST(CaseFile, MissingFileIsNamed) {
