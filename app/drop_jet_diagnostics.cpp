@@ -101,8 +101,10 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     if (inWindow && removedAtStart_ < 0) removedAtStart_ = oc.removed();
     removedLast_ = oc.removed();
     std::vector<double> depth(static_cast<std::size_t>(nBins_), 0.0);
-    const double xq = oc.spec().inletX + (ch_.bufferLayers + 6) * d_;
-    double q = 0, tail = 0, face = 0;
+    // Discharge just downstream of the inflow buffer; depth at the station.
+    const double q = dischargeAt(p, oc.spec().inletX + (ch_.bufferLayers + 6) * d_, d_);
+    const double tail = depthAt(p, ch_.tailwaterStation, d_);
+    double face = 0;
     const auto& f = s.boundaryForce();
     const bool forces = f.size() == p.size();
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -110,8 +112,6 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
         if (isWater(p.kind[i])) {
             const int b = static_cast<int>(std::floor((x[0] - binX0_) / binDx_));
             if (b >= 0 && b < nBins_) depth[static_cast<std::size_t>(b)] += d_ * d_ / binDx_;
-            if (std::abs(x[0] - xq) < 1.5 * d_) q += p.vel[i][0] * d_ * d_ / (3 * d_);
-            if (std::abs(x[0] - ch_.tailwaterStation) < 1.5 * d_) tail += d_ * d_ / (3 * d_);
             if (inWindow) {
                 const int gi = static_cast<int>(std::floor((x[0] - grid_.x0) / grid_.cell));
                 const int gk = static_cast<int>(std::floor((x[kUp] - grid_.z0) / grid_.cell));

@@ -79,6 +79,7 @@ double waterLevel(const Solver& s, double width) {
         if ((c < n / 5 || c >= n - n / 5) && top[static_cast<std::size_t>(c)] > -1e29) sum += top[static_cast<std::size_t>(c)] + 0.5 * d, ++m;
     return m ? sum / m : 0.0;
 }
+}  // namespace
 
 // Surge front: the outer edge (centre + d/2) of the fluid particle farthest
 // from the wall behind the column (x = 0).

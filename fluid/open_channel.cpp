@@ -35,14 +35,22 @@ void OpenChannel::initialise(Particles& p) const {
     p.reserve(p.size() * 3 + 1024);
 }
 
-double OpenChannel::measureStation(const Particles& p) const {
-    // Depth from the water volume in a window one particle wide each side of
-    // the station: N d^2 / width. Robust to spray, unlike the highest particle.
-    const double half = 1.5 * d_;
+namespace {
+bool isWater(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
+}  // namespace
+
+double depthAt(const Particles& p, double x, double d) {
     long n = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.kind[i] == Kind::Fluid && std::abs(p.pos[i][0] - spec_.stationX) < half) ++n;
-    return n * d_ * d_ / (2 * half);
+        if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) ++n;
+    return n * d * d / (3 * d);
+}
+
+double dischargeAt(const Particles& p, double x, double d) {
+    double q = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) q += p.vel[i][0];
+    return q * d * d / (3 * d);
 }
 
 void OpenChannel::afterStep(Particles& p, double dt) {
@@ -60,7 +68,7 @@ void OpenChannel::afterStep(Particles& p, double dt) {
     // Outflow, and the level outlet's sink.
     const bool level = spec_.targetDepth > 0;
     if (level) {
-        stationDepth_ = measureStation(p);
+        stationDepth_ = depthAt(p, spec_.stationX, d_);
         // Integral control of the crest: too deep -> lower the crest.
         crest_ += dt / spec_.controlTime * (spec_.stationBed + spec_.targetDepth - (spec_.stationBed + stationDepth_));
         crest_ = std::max(crest_, spec_.stationBed);

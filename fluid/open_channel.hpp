@@ -26,6 +26,12 @@ struct OpenChannelSpec {
     double controlTime = 2.0;  // s, integral time of the crest controller
 };
 
+// Water depth at section x from the water's volume in a window 3 d wide,
+// N d^2 / (3 d): robust to spray, unlike the highest particle.
+double depthAt(const Particles& p, double x, double spacing);
+// Unit discharge through section x over the same window: sum u d^2 / (3 d), m^2/s.
+double dischargeAt(const Particles& p, double x, double spacing);
+
 class OpenChannel {
 public:
     OpenChannel(const OpenChannelSpec& spec, double spacing);
@@ -44,7 +50,6 @@ public:
 
 private:
     void spawnColumn(Particles& p, double x) const;
-    double measureStation(const Particles& p) const;
 
     OpenChannelSpec spec_;
     double d_;

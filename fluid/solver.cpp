@@ -188,17 +188,19 @@ std::optional<Fault> Solver::check() const {
 #pragma omp parallel for schedule(static) reduction(min : bad)
     for (std::size_t i = 0; i < n; ++i)
         if (!p_.pos[i].allFinite() || !p_.vel[i].allFinite() || !domain_.contains(p_.pos[i])) bad = std::min(bad, i);
+    if (bad < n) {
+        const Vec& x = p_.pos[bad];
+        if (!x.allFinite() || !p_.vel[bad].allFinite())
+            return Fault{fmt::format("non-finite position or velocity of particle {}", p_.id[bad]), bad};
+        return Fault{fmt::format("particle {} left the domain at ({:.4g}, {:.4g})", p_.id[bad], x[0], x[kUp]), bad};
+    }
     // Velocity CFL: a particle that crosses half a spacing in one step has
     // outrun the pressure that should stop it; the scheme is about to fail.
-    if (bad == n && lastMaxMove_ > kMaxMoveFraction * prm_.spacing)
+    if (lastMaxMove_ > kMaxMoveFraction * prm_.spacing)
         return Fault{fmt::format("velocity CFL exceeded: a particle moved {:.3g} d in one step (limit {})",
                                  lastMaxMove_ / prm_.spacing, kMaxMoveFraction),
                      0};
-    if (bad == n) return std::nullopt;
-    const Vec& x = p_.pos[bad];
-    if (!x.allFinite() || !p_.vel[bad].allFinite())
-        return Fault{fmt::format("non-finite position or velocity of particle {}", p_.id[bad]), bad};
-    return Fault{fmt::format("particle {} left the domain at ({:.4g}, {:.4g})", p_.id[bad], x[0], x[kUp]), bad};
+    return std::nullopt;
 }
 
 }  // namespace emps
