@@ -61,6 +61,7 @@ double Metrics::bedLoad(const Solver& s) const {
     return -fz / scene_.tankWidth;
 }
 
+namespace {
 // Free-surface level of the tank (m): the mean top edge of the fluid columns
 // (width d) in the outer fifths of the tank, away from anything floating in the middle.
 double waterLevel(const Solver& s, double width) {
