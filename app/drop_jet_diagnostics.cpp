@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
 
 #include "app/output.hpp"
+#include "cases/case_file.hpp"
 
 namespace emps {
 
@@ -175,6 +177,44 @@ void DropJetDiagnostics::checkSteady(double t) {
     std::fill(blockSum_.begin(), blockSum_.end(), 0.0);
     blockSamples_ = 0;
     blockStart_ = t;
+}
+
+template <class Self, class F>
+void DropJetDiagnostics::fields(Self& s, F&& f) {
+    f("window_start", s.windowStart_), f("last_time", s.lastTime_), f("depth_sum", s.depthSum_);
+    f("window_samples", s.windowSamples_), f("block_sum", s.blockSum_), f("last_block", s.lastBlock_);
+    f("block_samples", s.blockSamples_), f("block_start", s.blockStart_), f("steady_blocks", s.steadyBlocks_);
+    f("steady_since", s.steadySince_), f("gu", s.gu_), f("gw", s.gw_), f("gn", s.gn_), f("q_in_sum", s.qInSum_);
+    f("tail_sum", s.tailSum_), f("face_sum", s.faceSum_), f("removed_at_start", s.removedAtStart_);
+    f("removed_last", s.removedLast_), f("q_in_out", s.qInOut_), f("tail_out", s.tailOut_);
+    f("out_samples", s.outSamples_), f("removed_at_output", s.removedAtOutput_), f("last_output_time", s.lastOutputTime_);
+}
+
+nlohmann::json DropJetDiagnostics::state() const {
+    nlohmann::json j;
+    fields(*this, [&](const char* k, const auto& v) { j[k] = v; });
+    return j;
+}
+
+void DropJetDiagnostics::restore(const nlohmann::json& j) {
+    const double fresh = windowStart_;  // from this run's end time
+    fields(*this, [&](const char* k, auto& v) { j.at(k).get_to(v); });
+    if (earlyStop_ || fresh == windowStart_) return;
+    // A resumed run with a later end: its averaging window starts later. The
+    // sums so far belong to the old window; they go, unless the new window
+    // has already begun, whose samples cannot be told apart from the old ones.
+    if (lastTime_ >= fresh)
+        throw CaseError(fmt::format("--resume: with this end time the averaging window starts at {:.6g} s, before the "
+                                    "checkpoint at {:.6g} s; choose an end of at least {:.6g} s",
+                                    fresh, lastTime_, lastTime_ + window_));
+    windowStart_ = fresh;
+    std::fill(depthSum_.begin(), depthSum_.end(), 0.0);
+    std::fill(gu_.begin(), gu_.end(), 0.0);
+    std::fill(gw_.begin(), gw_.end(), 0.0);
+    std::fill(gn_.begin(), gn_.end(), 0.0);
+    qInSum_ = tailSum_ = faceSum_ = 0;
+    windowSamples_ = 0;
+    removedAtStart_ = -1;
 }
 
 void DropJetDiagnostics::atOutput(double t, std::map<std::string, Series>& series) {

@@ -37,8 +37,15 @@ public:
     // True once the flow is steady and the averaging window after it is full.
     bool done() const { return earlyStop_ && steadySince_ >= 0 && lastTime_ >= windowStart_ + window_ - 1e-9; }
     void finish(nlohmann::json& summary, FrameWriter* writer) const;
+    // The running sums, for checkpoints.
+    nlohmann::json state() const;
+    void restore(const nlohmann::json& j);
 
 private:
+    // Every member that changes during a run, by name: one list serves
+    // saving and restoring.
+    template <class Self, class F>
+    static void fields(Self& s, F&& f);
     double bedAt(double x) const;
     void checkSteady(double t);
 

@@ -35,15 +35,12 @@ int main(int argc, char** argv) {
             std::cout << emps::describe(scene);
             return 0;
         }
-        if (resume) {
-            spdlog::error("--resume: checkpoint and restart are not implemented yet (issue 6)");
-            return 2;
-        }
         if (endTime && !(*endTime > 0)) throw emps::CaseError("--end-time must be > 0");
         emps::RunOptions opt;
         opt.outDir = outDir.empty() ? "out/" + scene.name : outDir;
         opt.endTime = endTime;
         opt.progress = !quiet;
+        opt.resume = resume;
         spdlog::info("{}: {} particles ({} fluid), output in {}", scene.name, scene.particles.size(),
                      scene.particles.count(emps::Kind::Fluid), opt.outDir);
         const auto res = emps::runScene(scene, opt);

@@ -1,8 +1,10 @@
 #include "app/metrics.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 
 #include "app/drop_jet_diagnostics.hpp"
+#include "cases/case_file.hpp"
 
 namespace emps {
 
@@ -93,6 +95,7 @@ double Metrics::front(const Solver& s) const {
 }
 
 void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
+    time_ = s.time();
     if (!samples(s.steps())) return;
     if (jet_ && oc) jet_->sample(s, *oc);
     if (scene_.type == "hydrostatic") {
@@ -116,6 +119,33 @@ void Metrics::atOutput(const Solver& s) {
     }
     if (scene_.type == "dam_break") series_["front"].push_back({t, front(s)});
     if (jet_) jet_->atOutput(t, series_);
+}
+
+nlohmann::json Metrics::state() const {
+    nlohmann::json j = {{"series", series_}, {"probe_sum", probeSum_}, {"load_sum", loadSum_}, {"last_load", lastLoad_},
+                        {"level_sum", levelSum_}, {"samples", samples_}, {"end_time", endTime_}, {"time", time_}};
+    if (jet_) j["drop_jet"] = jet_->state();
+    return j;
+}
+
+void Metrics::restore(const nlohmann::json& j) {
+    j.at("series").get_to(series_);
+    j.at("probe_sum").get_to(probeSum_);
+    j.at("load_sum").get_to(loadSum_);
+    j.at("last_load").get_to(lastLoad_);
+    j.at("level_sum").get_to(levelSum_);
+    j.at("samples").get_to(samples_);
+    j.at("time").get_to(time_);
+    if (jet_) jet_->restore(j.at("drop_jet"));
+    // The still tank averages over the last half of the run: a later end moves that window.
+    if (scene_.type == "hydrostatic" && j.at("end_time").get<double>() != endTime_) {
+        if (time_ >= 0.5 * endTime_)
+            throw CaseError(fmt::format("--resume: with this end time the bottom pressure is averaged from {:.6g} s, "
+                                        "before the checkpoint at {:.6g} s; choose an end of at least {:.6g} s",
+                                        0.5 * endTime_, time_, 2 * time_));
+        probeSum_ = loadSum_ = levelSum_ = 0;
+        samples_ = 0;
+    }
 }
 
 void Metrics::finish(nlohmann::json& summary, FrameWriter* writer) const {

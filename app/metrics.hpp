@@ -33,6 +33,9 @@ public:
     bool done() const;
     void finish(nlohmann::json& summary, FrameWriter* writer) const;
     const std::map<std::string, Series>& series() const { return series_; }
+    // Everything accumulated so far, for checkpoints.
+    nlohmann::json state() const;
+    void restore(const nlohmann::json& j);
 
 private:
     double bottomProbe(const Solver& s) const;
@@ -45,6 +48,7 @@ private:
     std::map<std::string, Series> series_;
     double probeSum_ = 0, loadSum_ = 0, lastLoad_ = 0, levelSum_ = 0;
     long samples_ = 0;
+    double time_ = 0;  // of the last step seen
     std::unique_ptr<DropJetDiagnostics> jet_;
 };
 

@@ -1,5 +1,7 @@
 #include "app/output.hpp"
 
+#include "app/h5.hpp"
+
 #include <filesystem>
 #include <fmt/format.h>
 #include <fmt/os.h>
@@ -9,40 +11,9 @@
 namespace emps {
 
 namespace {
-void check(herr_t status, const char* what) {
-    if (status < 0) throw std::runtime_error(fmt::format("HDF5: {} failed", what));
-}
-
-template <class T>
-void writeDataset(hid_t group, const char* name, hid_t type, const T* data, hsize_t rows, hsize_t cols) {
-    const hsize_t dims[2] = {rows, cols};
-    const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
-    const hid_t set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (set < 0) throw std::runtime_error(fmt::format("HDF5: cannot create dataset {}", name));
-    if (rows > 0) check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
-    H5Dclose(set);
-    H5Sclose(space);
-}
-
-void attrDouble(hid_t obj, const std::string& name, const std::vector<double>& v) {
-    const hsize_t n = v.size();
-    const hid_t space = H5Screate_simple(1, &n, nullptr);
-    const hid_t a = H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-    check(H5Awrite(a, H5T_NATIVE_DOUBLE, v.data()), "attribute");
-    H5Aclose(a);
-    H5Sclose(space);
-}
-
-void attrString(hid_t obj, const std::string& name, const std::string& value) {
-    const hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, std::max<std::size_t>(1, value.size()));
-    const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t a = H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-    check(H5Awrite(a, type, value.data()), "attribute");
-    H5Aclose(a);
-    H5Sclose(space);
-    H5Tclose(type);
-}
+using h5::attrDoubles;
+using h5::attrString;
+using h5::check;
 
 // Each leaf of the case becomes a root attribute named by its dotted path.
 void caseAttributes(hid_t file, const toml::node& node, const std::string& path) {
@@ -60,9 +31,9 @@ void caseAttributes(hid_t file, const toml::node& node, const std::string& path)
             else
                 numeric = false;
         }
-        if (numeric && !nums.empty()) attrDouble(file, path, nums);
+        if (numeric && !nums.empty()) attrDoubles(file, path, nums);
     } else if (auto v = node.value<double>(); v && !node.is_boolean()) {
-        attrDouble(file, path, {*v});
+        attrDoubles(file, path, {*v});
     } else if (node.is_boolean()) {
         attrString(file, path, *node.value<bool>() ? "true" : "false");
     } else if (auto s = node.value<std::string>()) {
@@ -84,6 +55,33 @@ FrameWriter::FrameWriter(const std::string& dir, const toml::table& resolvedCase
     H5Gclose(g);
 }
 
+namespace {
+std::vector<std::string> linkNames(hid_t group) {
+    std::vector<std::string> names;
+    H5Literate(group, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr,
+               [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+                   static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+                   return 0;
+               },
+               &names);
+    return names;
+}
+}  // namespace
+
+FrameWriter::FrameWriter(const std::string& dir, const FrameLog& log) : dir_(dir), log_(log) {
+    const std::string path = dir + "/run.h5";
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (file_ < 0) throw std::runtime_error("cannot reopen " + path + " to continue it");
+    for (const auto& name : linkNames(file_))
+        if (name != "frames") check(H5Ldelete(file_, name.c_str(), H5P_DEFAULT), "delete");
+    const hid_t g = H5Gopen2(file_, "frames", H5P_DEFAULT);
+    for (const auto& name : linkNames(g))
+        if (std::stoul(name) >= log_.times.size()) check(H5Ldelete(g, name.c_str(), H5P_DEFAULT), "delete");
+    H5Gclose(g);
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+    writeXdmf();
+}
+
 FrameWriter::~FrameWriter() {
     if (file_ >= 0) H5Fclose(file_);
 }
@@ -93,20 +91,20 @@ void FrameWriter::write(const Particles& p, double time, long step) {
     const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
     const hsize_t n = p.size();
-    writeDataset(g, "position", H5T_NATIVE_DOUBLE, p.pos.data()->data(), n, kDim);
-    writeDataset(g, "velocity", H5T_NATIVE_DOUBLE, p.vel.data()->data(), n, kDim);
-    writeDataset(g, "pressure", H5T_NATIVE_DOUBLE, p.pressure.data(), n, 1);
-    writeDataset(g, "number_density", H5T_NATIVE_DOUBLE, p.numberDensity.data(), n, 1);
+    h5::write(g, "position", H5T_NATIVE_DOUBLE, p.pos.data()->data(), n, kDim);
+    h5::write(g, "velocity", H5T_NATIVE_DOUBLE, p.vel.data()->data(), n, kDim);
+    h5::write(g, "pressure", H5T_NATIVE_DOUBLE, p.pressure.data(), n, 1);
+    h5::write(g, "number_density", H5T_NATIVE_DOUBLE, p.numberDensity.data(), n, 1);
     static_assert(sizeof(Kind) == 1);
-    writeDataset(g, "kind", H5T_NATIVE_UINT8, reinterpret_cast<const std::uint8_t*>(p.kind.data()), n, 1);
-    writeDataset(g, "id", H5T_NATIVE_INT64, p.id.data(), n, 1);
-    attrDouble(g, "time", {time});
-    attrDouble(g, "step", {static_cast<double>(step)});
+    h5::write(g, "kind", H5T_NATIVE_UINT8, reinterpret_cast<const std::uint8_t*>(p.kind.data()), n, 1);
+    h5::write(g, "id", H5T_NATIVE_INT64, p.id.data(), n, 1);
+    attrDoubles(g, "time", {time});
+    attrDoubles(g, "step", {static_cast<double>(step)});
     H5Gclose(g);
     // Flushed at every frame so that a crash later loses nothing written.
     check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
-    times_.push_back(time);
-    counts_.push_back(n);
+    log_.times.push_back(time);
+    log_.counts.push_back(n);
     writeXdmf();
 }
 
@@ -131,10 +129,10 @@ void FrameWriter::writeXdmf() const {
         auto out = fmt::output_file(tmp);
         out.print("<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n");
         out.print("<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-        for (std::size_t f = 0; f < times_.size(); ++f) {
-            const auto n = counts_[f];
+        for (std::size_t f = 0; f < log_.times.size(); ++f) {
+            const auto n = log_.counts[f];
             const std::string g = fmt::format("run.h5:/frames/{:06d}", f);
-            out.print("<Grid Name=\"frame{}\" GridType=\"Uniform\">\n<Time Value=\"{:.9g}\"/>\n", f, times_[f]);
+            out.print("<Grid Name=\"frame{}\" GridType=\"Uniform\">\n<Time Value=\"{:.9g}\"/>\n", f, log_.times[f]);
             out.print("<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n", n);
             out.print("<Geometry GeometryType=\"{}\">\n<DataItem Dimensions=\"{} {}\" NumberType=\"Float\" Precision=\"8\" "
                       "Format=\"HDF\">{}/position</DataItem>\n</Geometry>\n",

@@ -9,10 +9,19 @@
 
 namespace emps {
 
+// The frames written so far: what a checkpoint must know to continue run.h5.
+struct FrameLog {
+    std::vector<double> times;
+    std::vector<std::size_t> counts;  // particles per frame
+};
+
 class FrameWriter {
 public:
     // Creates dir/run.h5 and writes the resolved case as root attributes.
     FrameWriter(const std::string& dir, const toml::table& resolvedCase);
+    // Reopens dir/run.h5 to continue after `log`: frames written after it (the
+    // run went on past its last checkpoint) and the end-of-run arrays go.
+    FrameWriter(const std::string& dir, const FrameLog& log);
     ~FrameWriter();
     FrameWriter(const FrameWriter&) = delete;
     FrameWriter& operator=(const FrameWriter&) = delete;
@@ -20,14 +29,14 @@ public:
     void write(const Particles& p, double time, long step);
     // A rows x cols array of doubles at path (groups created as needed).
     void writeArray(const std::string& path, const std::vector<double>& data, std::size_t rows, std::size_t cols);
-    int frames() const { return static_cast<int>(times_.size()); }
+    int frames() const { return static_cast<int>(log_.times.size()); }
+    const FrameLog& log() const { return log_; }
 
 private:
     void writeXdmf() const;
     std::string dir_;
     hid_t file_ = -1;
-    std::vector<double> times_;
-    std::vector<std::size_t> counts_;
+    FrameLog log_;
 };
 
 }  // namespace emps

@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <spdlog/spdlog.h>
 
+#include "app/checkpoint.hpp"
 #include "app/output.hpp"
+#include "cases/case_file.hpp"
 #include "coupling/blocks.hpp"
 #include "fluid/open_channel.hpp"
 #include "fluid/parallel.hpp"
@@ -84,6 +87,55 @@ nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, FrameWr
     return list;
 }
 
+// The case as it decides the numbers: time.end may change on a resume.
+std::string caseFingerprint(const Scene& s) {
+    toml::table t = s.resolved;
+    if (auto* time = t["time"].as_table()) time->erase("end");
+    std::ostringstream text;
+    text << t;
+    return text.str();
+}
+
+nlohmann::json toJson(const rigid::State& s) {
+    return {s.center.x(), s.center.y(), s.angle, s.velocity.x(), s.velocity.y(), s.angularVelocity};
+}
+
+nlohmann::json toJson(const BlockCoupling::State& s) {
+    nlohmann::json bodies = nlohmann::json::array(), force = nlohmann::json::array(), history = nlohmann::json::array();
+    for (const auto& b : s.bodies) bodies.push_back(toJson(b));
+    for (const auto& f : s.force) force.push_back({f[0], f[kUp]});
+    for (const auto& h : s.history) {
+        nlohmann::json rows = nlohmann::json::array();
+        for (const auto& r : h)
+            rows.push_back({r.t, r.center[0], r.center[kUp], r.angle, r.velocity[0], r.velocity[kUp], r.angularVelocity,
+                            r.force[0], r.force[kUp], r.torque, r.contact});
+        history.push_back(rows);
+    }
+    return {{"bodies", bodies}, {"force", force}, {"torque", s.torque}, {"history", history}};
+}
+
+Vec planar(double x, double z) {
+    Vec v = Vec::Zero();
+    v[0] = x;
+    v[kUp] = z;
+    return v;
+}
+
+BlockCoupling::State blocksFromJson(const nlohmann::json& j) {
+    BlockCoupling::State s;
+    for (const auto& b : j.at("bodies"))
+        s.bodies.push_back({rigid::Vec2(b[0], b[1]), b[2].get<double>(), rigid::Vec2(b[3], b[4]), b[5].get<double>()});
+    for (const auto& f : j.at("force")) s.force.push_back(planar(f[0], f[1]));
+    j.at("torque").get_to(s.torque);
+    for (const auto& h : j.at("history")) {
+        s.history.emplace_back();
+        for (const auto& r : h)
+            s.history.back().push_back({r[0], planar(r[1], r[2]), r[3].get<double>(), planar(r[4], r[5]), r[6].get<double>(),
+                                        planar(r[7], r[8]), r[9].get<double>(), r[10].get<bool>()});
+    }
+    return s;
+}
+
 void writeJson(const std::string& path, const nlohmann::json& j) {
     const std::string tmp = path + ".tmp";
     {
@@ -111,22 +163,68 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
                                                  scene.rigidSubsteps, scene.rigidMargin);
         blocks->addParticles(initial);
     }
+    std::optional<Checkpoint> resumed;
+    if (opt.resume) {
+        resumed = readCheckpoint(opt.outDir);
+        if (resumed->state.at("case").get<std::string>() != caseFingerprint(scene))
+            throw CaseError("--resume: the case differs from the one " + checkpointPath(opt.outDir) +
+                            " was written with (only time.end may change)");
+        const std::size_t room = initial.capacity();
+        initial = std::move(resumed->particles);
+        initial.reserve(room);
+    }
     Solver solver(scene.fluid, std::move(initial), scene.domain);
     Metrics metrics(scene, endTime);
     std::unique_ptr<FrameWriter> writer;
-    if (!opt.outDir.empty() && opt.frames) writer = std::make_unique<FrameWriter>(opt.outDir, scene.resolved);
+    if (resumed) {
+        const auto& st = resumed->state;
+        solver.setClock(resumed->time, resumed->steps, st.at("rebuilds").get<long>());
+        if (channel) {
+            const auto& c = st.at("channel");
+            channel->restore({c.at("shift"), c.at("crest"), c.at("station_depth"), c.at("added"), c.at("removed")});
+        }
+        if (blocks) blocks->restore(blocksFromJson(st.at("blocks")));
+        metrics.restore(st.at("metrics"));
+        if (opt.frames) writer = std::make_unique<FrameWriter>(opt.outDir, FrameLog{st.at("frame_times"), st.at("frame_counts")});
+        if (st.at("threads").get<int>() != threadCount())
+            spdlog::warn("resuming with {} threads, checkpoint written with {}: with blocks or force metrics the sums "
+                         "are added in another order, so the result is no longer bit-identical", threadCount(),
+                         st.at("threads").get<int>());
+        spdlog::info("resumed from {} at t = {:.6g} s (step {})", checkpointPath(opt.outDir), solver.time(), solver.steps());
+    } else if (!opt.outDir.empty() && opt.frames) {
+        writer = std::make_unique<FrameWriter>(opt.outDir, scene.resolved);
+    }
+    auto checkpoint = [&] {
+        if (opt.outDir.empty()) return;
+        Checkpoint c{solver.particles(), solver.time(), solver.steps(), {}};
+        auto& st = c.state;
+        st["case"] = caseFingerprint(scene);
+        st["rebuilds"] = solver.neighbourRebuilds();
+        st["threads"] = threadCount();
+        if (channel) {
+            const auto s = channel->state();
+            st["channel"] = {{"shift", s.shift}, {"crest", s.crest}, {"station_depth", s.stationDepth},
+                             {"added", s.added}, {"removed", s.removed}};
+        }
+        if (blocks) st["blocks"] = toJson(blocks->state());
+        st["metrics"] = metrics.state();
+        st["frame_times"] = writer ? writer->log().times : std::vector<double>{};
+        st["frame_counts"] = writer ? writer->log().counts : std::vector<std::size_t>{};
+        writeCheckpoint(opt.outDir, c);
+    };
     SignalGuard guard;
     RunResult res;
 
     const double dt = scene.fluid.dt;
     const long totalSteps = static_cast<long>(std::llround(endTime / dt));
     const long outputEvery = std::max(1L, static_cast<long>(std::llround(scene.outputInterval / dt)));
+    const long checkpointEvery = std::max(1L, static_cast<long>(std::llround(scene.checkpointInterval / dt)));
     auto output = [&] {
         metrics.atOutput(solver);
         if (blocks) blocks->record(solver.time());
         if (writer) writer->write(solver.particles(), solver.time(), solver.steps());
     };
-    output();
+    if (!resumed) output();
 
     const auto start = Clock::now();
     auto lastReport = start;
@@ -139,20 +237,29 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         if (blocks) blocks->afterStep(solver.particles(), solver.boundaryForce(), dt);
         if (channel) channel->afterStep(solver.particles(), dt);
         metrics.afterStep(solver, channel.get());
-        // A blow-up or a signal ends the run with a last frame and a status that says why.
-        if (auto fault = solver.check())
+        // A blow-up or a signal ends the run with a last frame and a status that
+        // says why. A blown-up state is no place to continue from: the last good
+        // checkpoint stays. On a signal the checkpoint comes before the extra
+        // frame, so a resumed run drops that frame and writes the scheduled ones.
+        if (auto fault = solver.check()) {
             res.status = fmt::format("blow-up at step {} (t = {:.6g} s): {}", solver.steps(), solver.time(), fault->cause);
-        else if (gSignal)
-            res.status = fmt::format("interrupted by signal {} at step {} (t = {:.6g} s)", gSignal.load(), solver.steps(), solver.time());
-        if (res.status != "ok") {
             spdlog::error("{}", res.status);
             output();
             break;
         }
-        if (solver.steps() % outputEvery == 0) output();
+        const bool scheduled = solver.steps() % outputEvery == 0;
+        if (scheduled) output();
+        if (solver.steps() % checkpointEvery == 0 || gSignal) checkpoint();
+        if (gSignal) {
+            res.status = fmt::format("interrupted by signal {} at step {} (t = {:.6g} s); continue with --resume",
+                                     gSignal.load(), solver.steps(), solver.time());
+            spdlog::error("{}", res.status);
+            if (!scheduled) output();
+            break;
+        }
         if (metrics.done()) {
             spdlog::info("steady at t = {:.3f} s and averaged over the window: stopping early", solver.time());
-            if (solver.steps() % outputEvery != 0) output();
+            if (!scheduled) output();
             break;
         }
         const auto now = Clock::now();
@@ -164,6 +271,8 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
                          solver.steps(), particleSteps / wall, (totalSteps - solver.steps()) / rate);
         }
     }
+    // The end of a run is a checkpoint too: --resume with a later --end-time extends it.
+    if (res.status == "ok" && solver.steps() % checkpointEvery != 0) checkpoint();
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     auto& j = res.summary;
     j["case"] = scene.name;

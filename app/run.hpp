@@ -15,6 +15,7 @@ struct RunOptions {
     std::optional<double> endTime;    // overrides time.end
     bool progress = true;             // progress line with ETA on the terminal
     bool frames = true;               // particle frames in run.h5 / run.xmf
+    bool resume = false;              // continue from outDir/checkpoint.h5
 };
 
 struct RunResult {

@@ -28,6 +28,8 @@ void readCommon(const CaseReader& in, Scene& s) {
     s.endTime = in.positive("time.end");
     s.outputInterval = in.positive("time.output_interval");
     if (s.outputInterval < f.dt) in.fail("time.output_interval", "must be at least one time step");
+    s.checkpointInterval = in.positive("time.checkpoint_interval", s.checkpointInterval);
+    if (s.checkpointInterval < f.dt) in.fail("time.checkpoint_interval", "must be at least one time step");
     f.density = in.positive("fluid.density");
     f.viscosity = in.nonNegative("fluid.viscosity");
     f.soundSpeed = in.positive("fluid.sound_speed");

@@ -32,6 +32,7 @@ struct Scene {
     std::string type;  // "hydrostatic", "dam_break", "drop_jet"
     FluidParams fluid;
     double endTime = 0, outputInterval = 0;
+    double checkpointInterval = 1.0;  // s of simulated time between checkpoints
     Geometry geometry;
     Box domain;        // leaving it stops the run
     Particles particles;

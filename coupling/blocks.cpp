@@ -100,6 +100,20 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
     place(p);
 }
 
+BlockCoupling::State BlockCoupling::state() const {
+    State s{{}, force_, torque_, history_};
+    for (int body : bodies_) s.bodies.push_back(world_->state(body));
+    return s;
+}
+
+void BlockCoupling::restore(const State& s) {
+    if (s.bodies.size() != bodies_.size()) throw std::invalid_argument("checkpoint holds a different number of blocks");
+    for (std::size_t b = 0; b < bodies_.size(); ++b) world_->setState(bodies_[b], s.bodies[b]);
+    force_ = s.force;
+    torque_ = s.torque;
+    history_ = s.history;
+}
+
 void BlockCoupling::record(double time) {
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
         const rigid::State s = world_->state(bodies_[b]);

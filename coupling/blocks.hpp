@@ -51,6 +51,16 @@ public:
     // Per block: the load of the last step.
     const std::vector<Vec>& lastForce() const { return force_; }
 
+    // What a checkpoint holds beyond the particles (whose positions follow the bodies).
+    struct State {
+        std::vector<rigid::State> bodies;
+        std::vector<Vec> force;
+        std::vector<double> torque;
+        std::vector<std::vector<BlockSample>> history;
+    };
+    State state() const;
+    void restore(const State& s);
+
 private:
     void place(Particles& p) const;
 

@@ -48,6 +48,16 @@ public:
     double stationDepth() const { return stationDepth_; }
     const OpenChannelSpec& spec() const { return spec_; }
 
+    // What a checkpoint holds beyond the particles.
+    struct State {
+        double shift, crest, stationDepth;
+        long added, removed;
+    };
+    State state() const { return {shift_, crest_, stationDepth_, added_, removed_}; }
+    void restore(const State& s) {
+        shift_ = s.shift, crest_ = s.crest, stationDepth_ = s.stationDepth, added_ = s.added, removed_ = s.removed;
+    }
+
 private:
     void spawnColumn(Particles& p, double x) const;
 

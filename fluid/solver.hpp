@@ -50,7 +50,8 @@ public:
     double re() const { return re_; }
     double time() const { return time_; }
     long steps() const { return steps_; }
-    void setClock(double time, long steps) { time_ = time; steps_ = steps; }
+    // A restart sets the counters that the particles do not carry.
+    void setClock(double time, long steps, long rebuilds = 0) { time_ = time; steps_ = steps; rebuilds_ = rebuilds; }
     // Fluid forces on the boundary particles are summed only in the steps that
     // ask for them (metrics sample a few steps; coupling asks every step).
     void setBoundaryForces(bool on) { prm_.boundaryForces = on; }

@@ -95,6 +95,22 @@ State World::state(int b) const {
             static_cast<double>(body.getAngularVelocity().z())};
 }
 
+void World::setState(int b, const State& s) {
+    auto& body = *impl_->bodies.at(static_cast<std::size_t>(b));
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(s.center.x(), s.center.y(), 0));
+    t.setRotation(btQuaternion(btVector3(0, 0, 1), s.angle));
+    body.setCenterOfMassTransform(t);
+    body.getMotionState()->setWorldTransform(t);
+    body.setInterpolationWorldTransform(t);
+    body.setLinearVelocity(btVector3(s.velocity.x(), s.velocity.y(), 0));
+    body.setAngularVelocity(btVector3(0, 0, s.angularVelocity));
+    body.setInterpolationLinearVelocity(body.getLinearVelocity());
+    body.setInterpolationAngularVelocity(body.getAngularVelocity());
+    body.clearForces();
+}
+
 double World::mass(int b) const {
     const double inv = impl_->bodies.at(static_cast<std::size_t>(b))->getInvMass();
     return inv > 0 ? 1.0 / inv : 0.0;

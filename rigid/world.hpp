@@ -44,6 +44,9 @@ public:
     // Advances dt in `substeps` equal Bullet steps; the load stays constant.
     void step(double dt, int substeps);
     State state(int body) const;
+    // Puts a body at a pose and velocity (a restart). Bullet's contact cache
+    // (warm-start impulses) is not part of it: see docs/stability.md.
+    void setState(int body, const State& s);
     double mass(int body) const;
     bool inContact(int body) const;
     int size() const;

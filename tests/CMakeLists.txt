@@ -21,7 +21,7 @@ gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTI
 gtest_discover_tests(validation_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "known:"
                      PROPERTIES LABELS known_discrepancy)
 
-emps_case_test(regression_tests regression/regression_test.cpp regression/interrupt_test.cpp)
+emps_case_test(regression_tests regression/regression_test.cpp regression/interrupt_test.cpp regression/restart_test.cpp)
 gtest_discover_tests(regression_tests PROPERTIES LABELS regression)
 
 emps_case_test(long_tests validation/drop_jet_long_test.cpp)

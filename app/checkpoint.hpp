@@ -1,0 +1,27 @@
+#pragma once
+// Checkpoints: everything a run needs to continue bit for bit (particles,
+// clocks, inflow/outflow, blocks and Bullet bodies, metrics' running sums,
+// the frames written). The scheme uses no random numbers, so there are no
+// seeds to keep.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fluid/particles.hpp"
+
+namespace emps {
+
+struct Checkpoint {
+    Particles particles;
+    double time = 0;
+    long steps = 0;
+    nlohmann::json state;  // everything else, by owner ("solver", "channel", "blocks", ...)
+};
+
+// dir/checkpoint.h5, written to a temporary and renamed over the old one: an
+// interrupted write leaves the previous checkpoint whole.
+void writeCheckpoint(const std::string& dir, const Checkpoint& c);
+// Throws CaseError when dir holds no checkpoint.
+Checkpoint readCheckpoint(const std::string& dir);
+std::string checkpointPath(const std::string& dir);
+
+}  // namespace emps

@@ -1,0 +1,121 @@
+// Checkpoint and restart (issue 6): a run stopped and resumed from its
+// checkpoint equals the run that went through, bit for bit for the fluid
+// (same thread count); with blocks within the tolerance Bullet allows.
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <thread>
+
+#include "app/checkpoint.hpp"
+#include "support.hpp"
+
+using namespace emps;
+
+namespace {
+std::string tempDir(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / ("emps_restart_" + name);
+    std::filesystem::remove_all(dir);
+    return dir.string();
+}
+
+RunResult runInto(const std::string& dir, const std::string& caseName, const std::vector<std::string>& overrides,
+                  double endTime, bool resume = false) {
+    Scene scene = buildScene(loadCaseTable(cases_test::casePath(caseName), overrides));
+    RunOptions opt;
+    opt.outDir = dir;
+    opt.progress = false;
+    opt.endTime = endTime;
+    opt.resume = resume;
+    return runScene(scene, opt);
+}
+
+// The summary without what depends on the wall clock.
+nlohmann::json physics(nlohmann::json j) {
+    for (const char* k : {"wall_seconds", "particle_steps_per_second"}) j.erase(k);
+    return j;
+}
+
+int frameCount(const std::string& dir) {
+    const hid_t f = H5Fopen((dir + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return -1;
+    H5G_info_t info;
+    H5Gget_info_by_name(f, "frames", &info, H5P_DEFAULT);
+    H5Fclose(f);
+    return static_cast<int>(info.nlinks);
+}
+
+void expectSameParticles(const Particles& a, const Particles& b) {
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(a.id, b.id);
+    EXPECT_TRUE(a.pos == b.pos) << "positions differ";
+    EXPECT_TRUE(a.vel == b.vel) << "velocities differ";
+    EXPECT_EQ(a.pressure, b.pressure);
+    EXPECT_EQ(a.kind, b.kind);
+    EXPECT_EQ(a.nextId, b.nextId);
+}
+
+// The drop jet holds the most state: inflow buffer, outflow counts, averaging
+// sums, steadiness blocks. Window 0.3 s: it opens after the stop at 0.5 s.
+const std::vector<std::string> kJet = {"particles.spacing=0.01", "time.dt=2e-4", "time.output_interval=0.1",
+                                       "time.checkpoint_interval=0.2", "diagnostics.average_window=0.3"};
+}  // namespace
+
+TEST(Restart, StoppedAndResumedDropJetEqualsUninterrupted) {
+    const std::string a = tempDir("jet_a"), b = tempDir("jet_b");
+    const RunResult whole = runInto(a, "drop_jet.toml", kJet, 1.0);
+    ASSERT_EQ(whole.status, "ok");
+    ASSERT_EQ(runInto(b, "drop_jet.toml", kJet, 0.5).status, "ok");
+    const RunResult resumed = runInto(b, "drop_jet.toml", kJet, 1.0, true);
+    ASSERT_EQ(resumed.status, "ok");
+    EXPECT_EQ(physics(resumed.summary), physics(whole.summary));
+    expectSameParticles(readCheckpoint(b).particles, readCheckpoint(a).particles);
+    EXPECT_EQ(frameCount(b), frameCount(a));
+    std::filesystem::remove_all(a);
+    std::filesystem::remove_all(b);
+}
+
+// SIGINT writes a checkpoint; resuming it reaches the same end state as a run
+// that was never stopped, whatever step the signal hit. The averaging window
+// (0.1...1 s) is open when the signal comes: its sums carry over.
+TEST(Restart, SigintThenResumeEqualsUninterrupted) {
+    const std::string a = tempDir("int_a"), b = tempDir("int_b");
+    auto small = kJet;
+    small.back() = "diagnostics.average_window=0.9";
+    const RunResult whole = runInto(a, "drop_jet.toml", small, 1.0);
+    ASSERT_EQ(whole.status, "ok");
+    std::thread killer([] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        std::raise(SIGINT);
+    });
+    const RunResult stopped = runInto(b, "drop_jet.toml", small, 1.0);
+    killer.join();
+    ASSERT_EQ(stopped.status.rfind("interrupted by signal", 0), 0u) << stopped.status;
+    EXPECT_TRUE(std::filesystem::exists(checkpointPath(b)));
+    EXPECT_EQ(readCheckpoint(b).steps, stopped.summary["steps"].get<long>());
+    EXPECT_GT(stopped.summary["simulated_time"].get<double>(), 0.1);  // inside the window
+    const RunResult resumed = runInto(b, "drop_jet.toml", small, 1.0, true);
+    ASSERT_EQ(resumed.status, "ok");
+    EXPECT_EQ(physics(resumed.summary), physics(whole.summary));
+    expectSameParticles(readCheckpoint(b).particles, readCheckpoint(a).particles);
+    EXPECT_EQ(frameCount(b), frameCount(a));  // the frame written on the signal is dropped
+    std::filesystem::remove_all(a);
+    std::filesystem::remove_all(b);
+}
+
+TEST(Restart, RefusesWithoutCheckpointOrWithAnotherCase) {
+    const std::string dir = tempDir("refuse");
+    const std::vector<std::string> small = {"particles.spacing=0.02", "time.dt=4e-4"};
+    EXPECT_THROW(runInto(dir, "hydrostatic.toml", small, 0.1, true), CaseError);
+    ASSERT_EQ(runInto(dir, "hydrostatic.toml", small, 0.1).status, "ok");
+    auto other = small;
+    other.push_back("fluid.sound_speed=12");
+    EXPECT_THROW(runInto(dir, "hydrostatic.toml", other, 0.2, true), CaseError);
+    // A later end whose averaging half starts after the checkpoint is fine; one
+    // that would average over samples already mixed into the old sums is refused.
+    EXPECT_EQ(runInto(dir, "hydrostatic.toml", small, 0.3, true).status, "ok");
+    EXPECT_THROW(runInto(dir, "hydrostatic.toml", small, 0.4, true), CaseError);
+    std::filesystem::remove_all(dir);
+}
