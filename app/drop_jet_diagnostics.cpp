@@ -205,7 +205,7 @@ void DropJetDiagnostics::restore(const nlohmann::json& j) {
     // has already begun, whose samples cannot be told apart from the old ones.
     if (lastTime_ >= fresh)
         throw CaseError(fmt::format("--resume: with this end time the averaging window starts at {:.6g} s, before the "
-                                    "checkpoint at {:.6g} s; choose an end of at least {:.6g} s",
+                                    "checkpoint at {:.6g} s; choose an end later than {:.6g} s",
                                     fresh, lastTime_, lastTime_ + window_));
     windowStart_ = fresh;
     std::fill(depthSum_.begin(), depthSum_.end(), 0.0);

@@ -141,7 +141,7 @@ void Metrics::restore(const nlohmann::json& j) {
     if (scene_.type == "hydrostatic" && j.at("end_time").get<double>() != endTime_) {
         if (time_ >= 0.5 * endTime_)
             throw CaseError(fmt::format("--resume: with this end time the bottom pressure is averaged from {:.6g} s, "
-                                        "before the checkpoint at {:.6g} s; choose an end of at least {:.6g} s",
+                                        "before the checkpoint at {:.6g} s; choose an end later than {:.6g} s",
                                         0.5 * endTime_, time_, 2 * time_));
         probeSum_ = loadSum_ = levelSum_ = 0;
         samples_ = 0;

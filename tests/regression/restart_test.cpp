@@ -119,3 +119,30 @@ TEST(Restart, RefusesWithoutCheckpointOrWithAnotherCase) {
     EXPECT_THROW(runInto(dir, "hydrostatic.toml", small, 0.4, true), CaseError);
     std::filesystem::remove_all(dir);
 }
+
+// With blocks the checkpoint holds each body's pose and velocity, but not
+// Bullet's contact cache (warm-start impulses) nor its quaternion to the last
+// bit (the pose is stored as an angle). A resumed run is therefore close to,
+// not identical with, the uninterrupted one. Bound: 1e-6 of the block's size
+// on its path after 0.25 s more; a lost pose or velocity moves it by orders of
+// magnitude more (the floating block sinks ~1 mm in that time).
+TEST(Restart, ResumedBlocksStayWithinToleranceOfUninterrupted) {
+    for (const char* name : {"floating_block.toml", "resting_block.toml"}) {
+        const std::string a = tempDir("blk_a"), b = tempDir("blk_b");
+        const std::vector<std::string> small = {"particles.spacing=0.01", "time.dt=2e-4", "time.checkpoint_interval=0.1"};
+        const RunResult whole = runInto(a, name, small, 0.4);
+        ASSERT_EQ(runInto(b, name, small, 0.15).status, "ok");
+        const RunResult resumed = runInto(b, name, small, 0.4, true);
+        ASSERT_EQ(resumed.status, "ok");
+        const auto& wb = whole.summary["blocks"][0];
+        const auto& rb = resumed.summary["blocks"][0];
+        const double size = 0.05, tol = 1e-6 * size;
+        for (int k = 0; k < 2; ++k) EXPECT_NEAR(rb["final"][k].get<double>(), wb["final"][k].get<double>(), tol) << name;
+        EXPECT_NEAR(rb["final"][2].get<double>(), wb["final"][2].get<double>(), 1e-6) << name;
+        std::printf("%s: resumed - uninterrupted final x, z: %.3g, %.3g m\n", name,
+                    rb["final"][0].get<double>() - wb["final"][0].get<double>(),
+                    rb["final"][1].get<double>() - wb["final"][1].get<double>());
+        std::filesystem::remove_all(a);
+        std::filesystem::remove_all(b);
+    }
+}
