@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <sstream>
 
 #include "cases/case_file.hpp"
@@ -12,7 +13,14 @@ namespace {
 // Bounds that a case is refused beyond, before any step is taken.
 // Acoustic Courant number c dt / d: explicit E-MPS carries pressure waves one
 // neighbour shell per step at most; the paper runs at 0.3.
-constexpr double kMaxAcousticCfl = 0.5;
+// Measured limits of c dt / d (docs/stability.md, the dam break with an
+// obstacle): the plain scheme blows up at 0.4 for every c tried, and runs at
+// 0.3 (the paper's value) for Mach numbers up to 0.2; the collision model or
+// shifting keeps it stable at 0.4. The Mach limit: at u_max / c = 0.4 the
+// plain scheme failed even at 0.3.
+constexpr double kMaxAcousticCfl = 0.3;
+constexpr double kMaxAcousticCflAided = 0.4;
+constexpr double kMaxMach = 0.3;
 // Viscous number nu dt / d^2: explicit diffusion with the MPS Laplacian is stable below ~1/(2 dim).
 constexpr double kMaxViscousNumber = 1.0 / (2.0 * kDim);
 
@@ -35,12 +43,39 @@ void readCommon(const CaseReader& in, Scene& s) {
     f.soundSpeed = in.positive("fluid.sound_speed");
     f.gravity = in.vec("gravity");
     f.skin = in.nonNegative("numerics.neighbour_skin", f.skin);
+    auto& a = f.aids;
+    a.collision = in.flag("stability.collision", a.collision);
+    a.collisionDistance = in.positive("stability.collision_distance", a.collisionDistance);
+    a.collisionRestitution = in.nonNegative("stability.collision_restitution", a.collisionRestitution);
+    if (a.collisionDistance >= 1.0) in.fail("stability.collision_distance", "must be < 1 (a fraction of the spacing)");
+    if (a.collisionRestitution > 1.0) in.fail("stability.collision_restitution", "must lie in [0, 1]");
+    a.shifting = in.flag("stability.shifting", a.shifting);
+    a.shiftingCoefficient = in.positive("stability.shifting_coefficient", a.shiftingCoefficient);
+    a.surfaceThreshold = in.positive("stability.surface_threshold", a.surfaceThreshold);
+}
+
+double acousticLimit(const FluidParams& f) { return f.aids.collision || f.aids.shifting ? kMaxAcousticCflAided : kMaxAcousticCfl; }
+
+// The limits refuse a case before the run; the stress sweeps
+// (docs/stability.md) turn them into warnings to find where the scheme fails.
+void checkLimits(const CaseReader& in, const Scene& s) {
+    const auto& f = s.fluid;
+    const bool enforce = in.flag("numerics.enforce_limits", true);
+    auto limit = [&](const std::string& key, const std::string& rule) {
+        if (enforce) in.fail(key, rule);
+        spdlog::warn("{} {} (numerics.enforce_limits = false)", key, rule);
+    };
     const double cfl = f.soundSpeed * f.dt / f.spacing;
-    if (cfl > kMaxAcousticCfl)
-        in.fail("time.dt", fmt::format("breaks the acoustic CFL condition: c dt / d = {:.3g} > {}", cfl, kMaxAcousticCfl));
+    if (cfl > acousticLimit(f) + 1e-12)
+        limit("time.dt", fmt::format("breaks the acoustic CFL condition: c dt / d = {:.3g} > {}{}", cfl, acousticLimit(f),
+                                     f.aids.collision || f.aids.shifting ? "" : " (0.4 with a stability aid on)"));
     const double vis = f.viscosity * f.dt / (f.spacing * f.spacing);
     if (vis > kMaxViscousNumber)
-        in.fail("time.dt", fmt::format("breaks the viscous limit: nu dt / d^2 = {:.3g} > {:.3g}", vis, kMaxViscousNumber));
+        limit("time.dt", fmt::format("breaks the viscous limit: nu dt / d^2 = {:.3g} > {:.3g}", vis, kMaxViscousNumber));
+    const double mach = s.velocityScale / f.soundSpeed;
+    if (mach > kMaxMach)
+        limit("fluid.sound_speed", fmt::format("gives a Mach number u_max / c = {:.3g} / {:.3g} = {:.2f} > {} "
+                                               "(the paper's is 0.2)", s.velocityScale, f.soundSpeed, mach, kMaxMach));
 }
 
 double thicknessFor(const FluidParams& f) {
@@ -77,6 +112,16 @@ void buildDamBreak(const CaseReader& in, Scene& s) {
     if (h > s.geometry.open.hi[kUp]) in.fail("column.height", "must not exceed tank.height");
     s.geometry.water.push_back(planeBox(0.0, 0.0, s.columnWidth, h));
     s.velocityScale = std::sqrt(2.0 * std::abs(s.fluid.gravity[kUp]) * h);
+    // Optional obstacle on the bed in the surge's path (the violent-impact stress case).
+    if (in.has("obstacle")) {
+        const double x = in.positive("obstacle.x"), w = in.positive("obstacle.width"), oh = in.positive("obstacle.height");
+        if (x < s.columnWidth) in.fail("obstacle.x", "must lie downstream of the column (>= column.width)");
+        if (x + w > s.tankWidth) in.fail("obstacle.width", "the obstacle must end inside the tank");
+        if (oh >= s.geometry.open.hi[kUp]) in.fail("obstacle.height", "must be lower than tank.height");
+        if (w < 2 * s.fluid.spacing || oh < 2 * s.fluid.spacing)
+            in.fail("obstacle.width", "width and height must hold at least two particle spacings");
+        s.geometry.solids.push_back({"obstacle", planeBox(x, 0.0, x + w, oh)});
+    }
 }
 }  // namespace
 
@@ -147,6 +192,7 @@ Scene buildScene(const toml::table& root) {
     else
         in.fail("scene", fmt::format("unknown scene '{}' (hydrostatic, dam_break, drop_jet)", s.type));
     readBlocks(in, s);
+    checkLimits(in, s);  // before the particles are made: a refused case costs nothing
     in.rejectUnknown();
     const double re = s.fluid.influenceRatio * s.fluid.spacing;
     s.particles = buildParticles(s.geometry, s.fluid.spacing, re);
@@ -168,6 +214,9 @@ Scene buildScene(const toml::table& root) {
         throw CaseError("the geometry leaves no fluid: every water body lies inside a solid or outside the open space");
     const Box e = extent(s.geometry);
     s.domain = {e.lo - Vec::Constant(s.fluid.spacing), e.hi + Vec::Constant(s.fluid.spacing)};
+    // Every scene is open at the top: splash may fly above the walls and fall
+    // back. Rising higher than the scene is tall again is not physical.
+    s.domain.hi[kUp] += e.hi[kUp] - e.lo[kUp];
     s.resolved = root;
     return s;
 }
@@ -184,7 +233,7 @@ std::string describe(const Scene& s) {
     o << fmt::format("r_e                {:.6g} m\n", f.influenceRatio * f.spacing);
     o << fmt::format("n0                 {:.6f}\nn0_grad            {:.6f}\nlambda0            {:.6e} m^2\n", ref.n0,
                      ref.n0Grad, ref.lambda0);
-    o << fmt::format("CFL c dt/d         {:.4f} (limit {})\n", f.soundSpeed * f.dt / f.spacing, kMaxAcousticCfl);
+    o << fmt::format("CFL c dt/d         {:.4f} (limit {})\n", f.soundSpeed * f.dt / f.spacing, acousticLimit(f));
     o << fmt::format("viscous nu dt/d^2  {:.3e} (limit {:.3g})\n", f.viscosity * f.dt / (f.spacing * f.spacing),
                      kMaxViscousNumber);
     o << fmt::format("Mach u_max/c       {:.3f} (u_max ~ {:.3g} m/s)\n", s.velocityScale / f.soundSpeed, s.velocityScale);

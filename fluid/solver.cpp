@@ -177,6 +177,8 @@ void Solver::step() {
     densityAndPressure();
     if (prm_.boundaryForces) forcesOnBoundary(false);
     pressureGradientAndCorrect();
+    if (prm_.aids.collision) collide();
+    if (prm_.aids.shifting) shift();
     time_ += prm_.dt;
     ++steps_;
 }

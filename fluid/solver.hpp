@@ -16,6 +16,20 @@ struct Box {
     bool contains(const Vec& p) const { return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all(); }
 };
 
+struct StabilityAids {
+    // Collision model: fluid pairs closer than collisionDistance d that
+    // approach each other exchange momentum with restitution e (walls and
+    // blocks as infinite masses).
+    bool collision = false;
+    double collisionDistance = 0.5;   // fraction of d
+    double collisionRestitution = 0.2;
+    // Particle shifting (Xu, Stansby & Laurence 2009): fluid particles away
+    // from the free surface move by C U_max dt sum_j (rbar/r_ij)^2 e_ij.
+    bool shifting = false;
+    double shiftingCoefficient = 0.05;  // C
+    double surfaceThreshold = 0.97;     // n_i / n0 below this: surface, not shifted
+};
+
 struct FluidParams {
     double spacing = 0.0;         // d, m
     double influenceRatio = 2.1;  // r_e / d
@@ -28,6 +42,8 @@ struct FluidParams {
     // the search at r^n and the density at r* are then never missed.
     double skin = 0.1;
     bool boundaryForces = false;  // sum fluid forces on non-fluid particles
+    // Stability aids beyond the paper (docs/stability.md), off unless the case turns them on.
+    StabilityAids aids;
 };
 
 // Why a run must stop, found by Solver::check().
@@ -69,6 +85,8 @@ private:
     void densityAndPressure();
     void pressureGradientAndCorrect();
     void forcesOnBoundary(bool viscousPart);
+    void collide();  // fluid/stability.cpp
+    void shift();
 
     FluidParams prm_;
     Particles p_;
@@ -87,6 +105,7 @@ private:
     std::vector<std::uint8_t> wet_;
     std::vector<double> gradFactor_;
     std::vector<Vec> acc_;
+    std::vector<Vec> delta_;  // stability aids' velocity or position changes
     std::vector<Vec> force_;
     std::vector<std::vector<Vec>> forceScratch_;
 };
