@@ -202,7 +202,30 @@ std::optional<Fault> Solver::check() const {
         return Fault{fmt::format("velocity CFL exceeded: a particle moved {:.3g} d in one step (limit {})",
                                  lastMaxMove_ / prm_.spacing, kMaxMoveFraction),
                      0};
-    return std::nullopt;
+    return wallPenetration();
+}
+
+// A fluid particle within one spacing of a dummy particle has gone through the
+// wall rows in front of it (in open space the nearest dummy is ~3 d away). The
+// rows of the last step hold every such pair (radius 2.3 d), so this costs one
+// pass over the pairs; check() makes it every kWallCheckEvery steps.
+std::optional<Fault> Solver::wallPenetration() const {
+    if (steps_ % kWallCheckEvery != 0 || nl_.rows() != p_.size()) return std::nullopt;
+    const std::size_t n = p_.size();
+    const double lim2 = prm_.spacing * prm_.spacing;
+    std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (p_.kind[i] != Kind::Fluid) continue;
+        for (std::uint32_t s = nl_.offset[i]; s < nl_.offset[i + 1]; ++s) {
+            const std::uint32_t j = nl_.index[s];
+            if (p_.kind[j] == Kind::Dummy && (p_.pos[j] - p_.pos[i]).squaredNorm() < lim2) bad = std::min(bad, i);
+        }
+    }
+    if (bad == n) return std::nullopt;
+    return Fault{fmt::format("particle {} went through a wall: at ({:.4g}, {:.4g}), within one spacing of the dummy "
+                             "particles behind the wall rows", p_.id[bad], p_.pos[bad][0], p_.pos[bad][kUp]),
+                 bad};
 }
 
 }  // namespace emps

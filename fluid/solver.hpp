@@ -85,6 +85,8 @@ private:
     void densityAndPressure();
     void pressureGradientAndCorrect();
     void forcesOnBoundary(bool viscousPart);
+    std::optional<Fault> wallPenetration() const;
+    static constexpr long kWallCheckEvery = 10;
     void collide();  // fluid/stability.cpp
     void shift();
 

@@ -1,15 +1,16 @@
 include(GoogleTest)
 
 add_executable(unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/case_file_test.cpp
-               unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp unit/fault_test.cpp)
+               unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp unit/fault_test.cpp unit/cli_test.cpp)
 target_link_libraries(unit_tests PRIVATE emps_run emps_rigid GTest::gtest_main)
-target_compile_definitions(unit_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(unit_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" EMPS_CLI="$<TARGET_FILE:emps_cli>")
+add_dependencies(unit_tests emps_cli)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Tests that run cases find them (and ../shared/data) through EMPS_SOURCE_DIR.
 function(emps_case_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE emps_run GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE emps_run fmt::fmt GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
@@ -26,3 +27,9 @@ gtest_discover_tests(regression_tests PROPERTIES LABELS regression)
 
 emps_case_test(long_tests validation/drop_jet_long_test.cpp)
 gtest_discover_tests(long_tests PROPERTIES LABELS long TIMEOUT 3600)
+
+# Stability under stress (docs/stability.md): `./emps test -L stress`; the
+# short versions run in the default suite.
+emps_case_test(stress_tests stress/stress_test.cpp)
+gtest_discover_tests(stress_tests TEST_FILTER "StressShort.*" PROPERTIES LABELS stress_short)
+gtest_discover_tests(stress_tests TEST_FILTER "Stress.*" PROPERTIES LABELS stress TIMEOUT 3600)

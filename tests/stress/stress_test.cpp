@@ -1,0 +1,116 @@
+// Numerical stability under stress (issue 6), label `stress`
+// (./emps test -L stress, ~6 min); StressShort.* is the short version in the
+// default suite. Maps and figures: docs/stability.md.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "support.hpp"
+
+using namespace emps;
+
+namespace {
+double maxOver(const Series& s, double t0, double t1) {
+    double m = 0;
+    for (const auto& [t, v] : s)
+        if (t >= t0 && t <= t1) m = std::max(m, v);
+    return m;
+}
+
+// A still tank over a long time: nothing may leave, the energy of the initial
+// acoustic transient may only decay (a stable scheme has no source of energy
+// in still water; growth is the start of an instability), the surface stays
+// within one spacing of H (compression g H / c^2 = 1.3% = 4 mm, plus the
+// lattice's half spacing), and the bed load within 2% of rho g H (the 1 cm
+// tank of the validation test gives +0.5%; this one has H/d = 15 only).
+void stillTank(double endTime) {
+    const double d = 0.02;
+    const RunResult r = cases_test::runCase(
+        "hydrostatic.toml", {"particles.spacing=0.02", "time.dt=4e-4", "time.output_interval=0.25"}, endTime);
+    ASSERT_EQ(r.status, "ok");
+    const Series& ke = r.series.at("kinetic_energy");
+    const double first = maxOver(ke, 0, 5), late = maxOver(ke, 0.75 * endTime, endTime),
+                 before = maxOver(ke, 0.5 * endTime, 0.75 * endTime);
+    std::printf("kinetic energy, J/m: max over 0-5 s %.3g, %.0f-%.0f s %.3g, %.0f-%.0f s %.3g\n", first, 0.5 * endTime,
+                0.75 * endTime, before, 0.75 * endTime, endTime, late);
+    EXPECT_LT(late, 0.01 * first);
+    EXPECT_LE(late, before);
+    const double H = r.summary["water_depth"].get<double>();
+    EXPECT_NEAR(r.summary["water_level"].get<double>(), H, d);
+    EXPECT_NEAR(r.summary["bottom_pressure"].get<double>() / r.summary["bottom_pressure_expected"].get<double>(), 1.0, 0.02);
+}
+
+// The dam break hitting a block on the bed (cases/dam_break_obstacle.toml):
+// it must run through impact, run-up and plunge. Energy: the fluid cannot gain
+// kinetic energy beyond the potential energy the column had above the bed,
+// M g (2a)/2; the surge carries about half of it.
+void obstacleImpact(const std::vector<std::string>& overrides) {
+    const RunResult r = cases_test::runCase("dam_break_obstacle.toml", overrides);
+    ASSERT_EQ(r.status, "ok");
+    const double a = 0.1, rho = 1000, g = 9.81, mass = rho * a * 2 * a;
+    const double potential = mass * g * a;
+    const double peak = maxOver(r.series.at("kinetic_energy"), 0, 1e9);
+    std::printf("peak kinetic energy %.3g J/m = %.2f of the column's potential energy\n", peak, peak / potential);
+    EXPECT_LT(peak, potential);
+}
+}  // namespace
+
+TEST(StressShort, StillTankTenSeconds) { stillTank(10.0); }
+TEST(Stress, StillTankSixtySeconds) { stillTank(60.0); }
+
+TEST(StressShort, DamBreakObstacleCoarse) { obstacleImpact({"particles.spacing=0.01", "time.dt=2e-4"}); }
+TEST(Stress, DamBreakObstacle) { obstacleImpact({}); }
+
+// The drop jet at twice the paper's inflow velocity (1.6 m/s, q = 0.08 m^2/s):
+// a faster nappe, a harder impact on the bed. Must run, deliver its discharge
+// (2%, as issue 3 asks of the paper's case) and pass it out (within 10%: after
+// 6 s the pool is still filling towards its new depth).
+TEST(Stress, DropJetDoubledInflow) {
+    const RunResult r = cases_test::runCase(
+        "drop_jet.toml", {"particles.spacing=0.01", "time.dt=2e-4", "inflow.velocity=1.6", "diagnostics.average_window=2"}, 6.0);
+    ASSERT_EQ(r.status, "ok");
+    const double qIn = r.summary["discharge_in"].get<double>(), target = r.summary["discharge_in_target"].get<double>();
+    std::printf("q_in %.4f (target %.4f), q_out %.4f m^2/s\n", qIn, target, r.summary["discharge_out"].get<double>());
+    EXPECT_NEAR(qIn / target, 1.0, 0.02);
+    EXPECT_NEAR(r.summary["discharge_out"].get<double>() / qIn, 1.0, 0.10);
+}
+
+// The map of docs/stability.md: the dam break with an obstacle at d = 1 cm
+// over sound speed c and Courant number c dt / d, plain and with each aid.
+// The case reader's limits rest on it: every point they admit must run to the
+// end (plain: c dt / d <= 0.3; with an aid: <= 0.4; Mach <= 0.3), and the
+// plain scheme must fail at 0.4 for the paper's c = 15 m/s (else the limit is
+// needlessly tight). The whole map goes to stress_map.md in the build folder.
+TEST(Stress, SoundSpeedTimeStepMap) {
+    const double d = 0.01, uMax = std::sqrt(2 * 9.81 * 0.2);
+    const std::vector<double> speeds = {5, 10, 15, 30}, courants = {0.2, 0.3, 0.4, 0.5, 0.7, 1.0};
+    const std::vector<std::pair<std::string, std::string>> aids = {
+        {"plain", ""}, {"collision", "stability.collision=true"}, {"shifting", "stability.shifting=true"}};
+    std::ofstream md("stress_map.md");
+    md << "| aid | c (m/s) | Mach |";
+    for (double cr : courants) md << " c dt/d = " << cr << " |";
+    md << "\n|---|---|---|" << std::string(courants.size() * 4, '-') << "\n";
+    for (const auto& [aid, set] : aids)
+        for (double c : speeds) {
+            md << "| " << aid << " | " << c << " | " << std::round(uMax / c * 100) / 100 << " |";
+            for (double cr : courants) {
+                std::vector<std::string> o = {"particles.spacing=0.01", fmt::format("time.dt={}", cr * d / c),
+                                              fmt::format("fluid.sound_speed={}", c), "numerics.enforce_limits=false",
+                                              "time.output_interval=0.05"};
+                if (!set.empty()) o.push_back(set);
+                const RunResult r = cases_test::runCase("dam_break_obstacle.toml", o);
+                const bool ok = r.status == "ok";
+                md << (ok ? " ok |" : fmt::format(" fails at {:.2f} s |", r.summary["simulated_time"].get<double>()));
+                const bool admitted = cr <= (set.empty() ? 0.3 : 0.4) + 1e-9 && uMax / c <= 0.3;
+                if (admitted) {
+                    EXPECT_TRUE(ok) << aid << ", c = " << c << ", c dt/d = " << cr << ": " << r.status;
+                }
+                if (set.empty() && c == 15 && cr == 0.4) {
+                    EXPECT_FALSE(ok) << "plain at c dt/d = 0.4 ran: the limit 0.3 is too tight";
+                }
+            }
+            md << "\n";
+        }
+}

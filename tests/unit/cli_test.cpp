@@ -1,0 +1,95 @@
+// The command line on bad input (issue 6): each class of bad input gives its
+// message and exit code 2, never a crash and never a silent run.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+const char* kTank = R"(name = "cli"
+scene = "hydrostatic"
+gravity = [0.0, -9.81]
+[particles]
+spacing = 0.02
+influence_ratio = 2.1
+[time]
+dt = 4.0e-4
+end = 0.02
+output_interval = 0.01
+[fluid]
+density = 1000.0
+viscosity = 1.0e-6
+sound_speed = 15.0
+[tank]
+width = 0.2
+height = 0.2
+[water]
+depth = 0.1
+)";
+
+struct Outcome {
+    int code;       // exit code, or -signal when killed by one
+    std::string text;
+};
+
+const std::filesystem::path kDir = std::filesystem::temp_directory_path() / "emps_cli_test";
+
+Outcome cli(const std::string& args) {
+    std::filesystem::create_directories(kDir);
+    const auto log = kDir / "log.txt";
+    const std::string cmd = std::string(EMPS_CLI) + " " + args + " > " + log.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    return {WIFSIGNALED(status) ? -WTERMSIG(status) : WEXITSTATUS(status), text.str()};
+}
+
+// Writes the tank case with `from` replaced by `to` and checks it.
+Outcome checkEdited(const std::string& from, const std::string& to, const std::string& extra = "") {
+    std::string text = kTank;
+    if (!from.empty()) text.replace(text.find(from), from.size(), to);
+    const auto path = kDir / "case.toml";
+    std::filesystem::create_directories(kDir);
+    std::ofstream(path) << text << extra;
+    return cli("check " + path.string());
+}
+
+void expectRefused(const Outcome& o, const std::string& message) {
+    EXPECT_EQ(o.code, 2) << o.text;
+    EXPECT_NE(o.text.find(message), std::string::npos) << "expected '" << message << "' in: " << o.text;
+}
+}  // namespace
+
+TEST(CommandLine, GoodCaseChecksAndRuns) {
+    EXPECT_EQ(checkEdited("", "").code, 0);
+    const auto path = (kDir / "case.toml").string();
+    const Outcome r = cli("run " + path + " --out " + (kDir / "out").string() + " --quiet");
+    EXPECT_EQ(r.code, 0) << r.text;
+    EXPECT_TRUE(std::filesystem::exists(kDir / "out" / "summary.json"));
+}
+
+TEST(CommandLine, EachClassOfBadInputIsRefusedWithItsMessage) {
+    expectRefused(cli("check /nonexistent/case.toml"), "/nonexistent/case.toml");
+    expectRefused(checkEdited("end = 0.02", "end = = 0.02"), "line 9");
+    expectRefused(checkEdited("density = 1000.0", "densty = 1000.0"), "densty");
+    expectRefused(checkEdited("spacing = 0.02", "spacing = -0.02"), "particles.spacing");
+    expectRefused(checkEdited("influence_ratio = 2.1", "influence_ratio = 1.2"), "[1.5, 4]");
+    expectRefused(checkEdited("dt = 4.0e-4", "dt = 1.0e-3"), "acoustic CFL");
+    expectRefused(checkEdited("viscosity = 1.0e-6", "viscosity = 0.5"), "viscous limit");
+    expectRefused(checkEdited("sound_speed = 15.0", "sound_speed = 4.0"), "Mach");  // u_max = sqrt(2 g 0.1) = 1.4 m/s
+    expectRefused(checkEdited("depth = 0.1", "depth = -0.1"), "water.depth");
+    expectRefused(checkEdited("depth = 0.1", "depth = 0.3"), "tank");
+    const std::string block = "[[blocks]]\ncenter = [0.1, 0.03]\nsize = [0.04, 0.04]\ndensity = 2300.0\nfriction = 0.6\n";
+    expectRefused(checkEdited("", "", block + block), "overlap");
+    expectRefused(checkEdited("", "", "[[blocks]]\ncenter = [0.1, 0.01]\nsize = [0.04, 0.04]\ndensity = 2300.0\nfriction = 0.6\n"),
+                  "overlap");
+    checkEdited("", "");  // the good case again
+    expectRefused(cli("check " + (kDir / "case.toml").string() + " --set time.dt=abc"), "time.dt");
+    expectRefused(cli("check " + (kDir / "case.toml").string() + " --set time.dtt=1e-4"), "time.dtt");
+    std::filesystem::remove_all(kDir / "empty");
+    expectRefused(cli("run " + (kDir / "case.toml").string() + " --resume --out " + (kDir / "empty").string()),
+                  "no checkpoint");
+}
