@@ -91,7 +91,9 @@ TEST(Stress, SoundSpeedTimeStepMap) {
     std::ofstream md("stress_map.md");
     md << "| aid | c (m/s) | Mach |";
     for (double cr : courants) md << " c dt/d = " << cr << " |";
-    md << "\n|---|---|---|" << std::string(courants.size() * 4, '-') << "\n";
+    md << "\n|---|---|---|";
+    for (std::size_t k = 0; k < courants.size(); ++k) md << "---|";
+    md << "\n";
     for (const auto& [aid, set] : aids)
         for (double c : speeds) {
             md << "| " << aid << " | " << c << " | " << std::round(uMax / c * 100) / 100 << " |";
