@@ -15,7 +15,8 @@ function(emps_case_test name)
   target_compile_definitions(${name} PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 
-emps_case_test(validation_tests validation/hydrostatic_test.cpp validation/dam_break_test.cpp validation/blocks_test.cpp)
+emps_case_test(validation_tests validation/hydrostatic_test.cpp validation/dam_break_test.cpp validation/blocks_test.cpp
+               validation/momentum_test.cpp)
 gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation)
 # Criteria that the physics does not meet today (docs/validation.md). `./emps test`
 # leaves the labels known_discrepancy and long out unless asked: ./emps test -L known_discrepancy

@@ -69,3 +69,26 @@ TEST(Rigid, FrictionHoldsBelowTheFrictionAngleAndSlidesAbove) {
     const double expected = 0.5 * 9.81 * (std::sin(a) - mu * std::cos(a)) * t * t;
     EXPECT_NEAR(slideAfter(35, mu, t), expected, 0.1 * expected);
 }
+
+// Sub-stepping (World::step(dt, n)): the fluid's load is held for the whole
+// fluid step and Bullet takes n semi-implicit Euler steps of dt/n. Then the
+// velocity gains exactly a dt whatever n, and the displacement is
+// a dt^2 (n + 1) / (2n): from a dt^2 (one Bullet step, first order) towards
+// the exact a dt^2 / 2 as n grows. Checked to round-off for n = 1, 10, 100.
+TEST(Rigid, SubstepsHoldTheLoadAndRefineTheStep) {
+    for (int n : {1, 10, 100}) {
+        World w(Vec2(0, -9.81));
+        const int b = w.addBox({Vec2(0, 0), Vec2(0.04, 0.04), 0, 2300, 0.5});
+        const double m = w.mass(b), dt = 1e-3;
+        const Vec2 f(0.5, 2.0);
+        w.setLoad(b, f, 0.0);
+        w.step(dt, n);
+        const Vec2 a = f / m + Vec2(0, -9.81);
+        const State s = w.state(b);
+        EXPECT_NEAR(s.velocity.x(), a.x() * dt, 1e-12) << n;
+        EXPECT_NEAR(s.velocity.y(), a.y() * dt, 1e-12) << n;
+        const double k = (n + 1.0) / (2.0 * n);
+        EXPECT_NEAR(s.center.x(), a.x() * dt * dt * k, 1e-12) << n;
+        EXPECT_NEAR(s.center.y(), a.y() * dt * dt * k, 1e-12) << n;
+    }
+}
