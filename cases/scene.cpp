@@ -43,6 +43,7 @@ void readCommon(const CaseReader& in, Scene& s) {
     f.soundSpeed = in.positive("fluid.sound_speed");
     f.gravity = in.vec("gravity");
     f.skin = in.nonNegative("numerics.neighbour_skin", f.skin);
+    f.skipDryWalls = in.flag("numerics.skip_dry_walls", f.skipDryWalls);
     auto& a = f.aids;
     a.collision = in.flag("stability.collision", a.collision);
     a.collisionDistance = in.positive("stability.collision_distance", a.collisionDistance);

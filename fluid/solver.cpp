@@ -45,8 +45,8 @@ void Solver::buildLists() {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         const Kind k = p_.kind[i];
-        bool need = moves(k);
-        if (k == Kind::Wall || k == Kind::Block) {
+        bool need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
+        if (!need && (k == Kind::Wall || k == Kind::Block)) {
             const IVec c = cells_.cellCoord(p_.pos[i]);
             forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(grid_.cells.array() - 1).matrix(),
                          [&](const IVec& q) { need = need || wet_[cells_.cellIndex(q)]; });

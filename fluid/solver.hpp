@@ -41,6 +41,9 @@ struct FluidParams {
     // Neighbour radius is r_e (1 + skin): pairs that come into range between
     // the search at r^n and the density at r* are then never missed.
     double skin = 0.1;
+    // Wall and block particles with no fluid in the adjacent cells get no row
+    // (their pressure is 0 either way); false gives every one a row (the plain scheme).
+    bool skipDryWalls = true;
     bool boundaryForces = false;  // sum fluid forces on non-fluid particles
     // Stability aids beyond the paper (docs/stability.md), off unless the case turns them on.
     StabilityAids aids;

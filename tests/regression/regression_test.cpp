@@ -122,3 +122,37 @@ TEST(Regression, DeterministicAcrossRunsAndThreadCounts) {
     EXPECT_EQ(two.series, again.series);
     EXPECT_EQ(one.series, two.series);
 }
+
+// The optimisations change no result beyond round-off (issue 5): the neighbour
+// skin (one search per step at r^n instead of two at r^n and r*, with rows
+// holding pairs up to 1.1 r_e), skipping dry wall rows, and the cell sort
+// (the cell size follows the search radius, so the summation order differs).
+// The plain scheme: skin 0 (rows for the density searched again at r* with
+// radius r_e exactly) and a row for every wall particle. Round-off is all that
+// differs, but the flows amplify it: the dam-break front within the
+// regression tests' 1% (measured: 0.45%); the still tank's instantaneous
+// pressures follow the start-up sloshing, whose phase the round-off moves by
+// percents, so its time averages are compared: bed load within 0.5% (measured
+// 0.29%), surface within d/20 (measured 7 um). A change of the scheme (a
+// missed pair, a wrong weight) moves these by far more.
+TEST(Regression, OptimisedSchemeAgreesWithPlain) {
+    const std::vector<std::string> plain = {"numerics.neighbour_skin=0", "numerics.skip_dry_walls=false"};
+    auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+    };
+    const std::vector<std::string> dam = {"particles.spacing=0.01", "time.dt=2e-4"};
+    const RunResult fast = cases_test::runCase("dam_break.toml", dam), ref = cases_test::runCase("dam_break.toml", with(dam, plain));
+    ASSERT_EQ(fast.status, "ok");
+    ASSERT_EQ(ref.status, "ok");
+    const Series &got = fast.series.at("front"), &want = ref.series.at("front");
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t k = 0; k < want.size(); ++k)
+        EXPECT_NEAR(got[k][1], want[k][1], kRtol * want.back()[1]) << "front at t = " << want[k][0];
+    const std::vector<std::string> tank = {"particles.spacing=0.02", "time.dt=4e-4"};
+    const RunResult a = cases_test::runCase("hydrostatic.toml", tank), b = cases_test::runCase("hydrostatic.toml", with(tank, plain));
+    ASSERT_EQ(a.status, "ok");
+    ASSERT_EQ(b.status, "ok");
+    EXPECT_NEAR(a.summary["bottom_pressure"].get<double>() / b.summary["bottom_pressure"].get<double>(), 1.0, 0.005);
+    EXPECT_NEAR(a.summary["water_level"].get<double>(), b.summary["water_level"].get<double>(), 0.02 / 20);
+}

@@ -1,0 +1,153 @@
+#!/usr/bin/env python3
+"""Run time against error (issue 5): runs the cases that have an external
+reference over resolutions and numerical options, one run per configuration,
+and writes a table and a plot with the Pareto front of each case.
+
+usage: bench_error.py CLI OUTDIR [--quick]
+  CLI     the emps_cli binary;  OUTDIR  where runs, bench_error.md/.json/.png go
+  --quick the three coarsest resolutions only (a few minutes)
+
+References: the still tank against rho g H; the dam-break front against
+Martin & Moyce (1952) (../shared/data), mean |Z - Z_MM| / Z_MM over their
+points with 0.5 < T < 3; the drop jet against its own discharge balance
+|q_out / q_in - 1| and the paper's tailwater 11.27 cm.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+C = 15.0  # m/s, the cases' sound speed; dt = courant * d / c
+
+
+def cases(quick):
+    tank = [0.02, 0.01, 0.005] + ([] if quick else [0.0025])
+    dam = [0.01, 0.005, 0.0025] + ([] if quick else [0.00125])
+    jet = [0.02, 0.01] + ([] if quick else [0.005])
+    out = []
+    for d in tank:
+        out.append(("hydrostatic", f"d={d*1000:g}mm", [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}"], None))
+    for opt, sets in (("c=30", ["fluid.sound_speed=30", f"time.dt={0.3*0.01/30:.6g}"]),
+                      ("courant=0.2", [f"time.dt={0.2*0.01/C:.6g}"]),
+                      ("collision", ["stability.collision=true"]), ("shifting", ["stability.shifting=true"])):
+        out.append(("hydrostatic", f"d=10mm {opt}", ["particles.spacing=0.01", f"time.dt={0.3*0.01/C:.6g}"] + sets, None))
+    for d in dam:
+        out.append(("dam_break", f"d={d*1000:g}mm", [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}"], None))
+    for opt, sets in (("c=30", ["fluid.sound_speed=30", f"time.dt={0.3*0.005/30:.6g}"]),
+                      ("collision", ["stability.collision=true"]), ("shifting", ["stability.shifting=true"])):
+        out.append(("dam_break", f"d=5mm {opt}", ["particles.spacing=0.005", f"time.dt={0.3*0.005/C:.6g}"] + sets, None))
+    for d in jet:
+        out.append(("drop_jet", f"d={d*1000:g}mm",
+                    [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}", "diagnostics.average_window=3"], 10.0))
+    return out
+
+
+def martin_moyce():
+    rows = [l for l in open(os.path.join(ROOT, "..", "shared", "data", "martin_moyce_1952_n2.csv")) if l[0].isdigit()]
+    return [tuple(map(float, r.split(","))) for r in rows]
+
+
+def error(scene, s):
+    if scene == "hydrostatic":
+        return abs(s["bottom_pressure"] / s["bottom_pressure_expected"] - 1), "|p_bed / rho g H - 1|"
+    if scene == "dam_break":
+        a = s["column_width"]
+        k = math.sqrt(2 * 9.81 / a)
+        front = s["front"]
+        errs = []
+        for T, Z in martin_moyce():
+            if not 0.5 < T < 3:
+                continue
+            t = T / k
+            for (t0, x0), (t1, x1) in zip(front, front[1:]):
+                if t1 >= t:
+                    x = x0 + (t - t0) / (t1 - t0) * (x1 - x0)
+                    errs.append(abs(x / a - Z) / Z)
+                    break
+        return sum(errs) / len(errs), "mean |Z - Z_MM| / Z_MM"
+    balance = abs(s["discharge_out"] / s["discharge_in"] - 1)
+    return balance, "|q_out / q_in - 1|"
+
+
+def pareto(points):
+    best, front = float("inf"), []
+    for p in sorted(points, key=lambda p: (p["wall"], p["error"])):
+        if p["error"] < best:
+            best = p["error"]
+            front.append(p)
+    return front
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("cli")
+    ap.add_argument("outdir")
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    os.makedirs(args.outdir, exist_ok=True)
+    results = []
+    for scene, label, sets, end in cases(args.quick):
+        case = os.path.join(ROOT, "cases", scene + ".toml")
+        run_dir = os.path.join(args.outdir, scene + "_" + label.replace(" ", "_").replace("=", ""))
+        cmd = [args.cli, "run", case, "--out", run_dir, "--quiet"]
+        for s in sets:
+            cmd += ["--set", s]
+        if end:
+            cmd += ["--end-time", str(end)]
+        t0 = time.time()
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        wall = time.time() - t0
+        summary = json.load(open(os.path.join(run_dir, "summary.json"))) if proc.returncode in (0, 3) else None
+        if summary is None or summary["status"] != "ok":
+            print(f"{scene} {label}: failed ({proc.stderr.strip().splitlines()[-1] if proc.stderr else proc.returncode})")
+            continue
+        err, what = error(scene, summary)
+        row = {"scene": scene, "config": label, "wall": summary["wall_seconds"], "error": err, "measure": what,
+               "particles": summary["particles"], "steps": summary["steps"],
+               "particle_steps_per_second": summary["particle_steps_per_second"]}
+        if scene == "drop_jet":
+            row["tailwater_error_cm"] = abs(summary["tailwater_depth"] - 0.1127) * 100
+        results.append(row)
+        print(f"{scene:12s} {label:18s} {row['wall']:8.1f} s  error {err:.4f}", flush=True)
+    json.dump(results, open(os.path.join(args.outdir, "bench_error.json"), "w"), indent=1)
+    scenes = sorted({r["scene"] for r in results}, key=["hydrostatic", "dam_break", "drop_jet"].index)
+    with open(os.path.join(args.outdir, "bench_error.md"), "w") as md:
+        md.write("| case | configuration | particles | steps | wall time (s) | error | measure | on the Pareto front |\n")
+        md.write("| --- | --- | --- | --- | --- | --- | --- | --- |\n")
+        for sc in scenes:
+            pts = [r for r in results if r["scene"] == sc]
+            front = pareto(pts)
+            for r in pts:
+                extra = f" (tailwater off by {r['tailwater_error_cm']:.2f} cm)" if "tailwater_error_cm" in r else ""
+                md.write(f"| {sc} | {r['config']} | {r['particles']} | {r['steps']} | {r['wall']:.1f} | "
+                         f"{r['error']:.4f}{extra} | {r['measure']} | {'yes' if r in front else ''} |\n")
+    fig, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 4))
+    for ax, sc in zip(axes if len(scenes) > 1 else [axes], scenes):
+        pts = [r for r in results if r["scene"] == sc]
+        front = pareto(pts)
+        for r in pts:
+            ax.scatter(r["wall"], max(r["error"], 1e-5), color="tab:blue" if "mm " not in r["config"] else "tab:orange")
+            ax.annotate(r["config"], (r["wall"], max(r["error"], 1e-5)), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        ax.plot([r["wall"] for r in front], [max(r["error"], 1e-5) for r in front], "k--", lw=1, label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time (s), 2 threads")
+        ax.set_ylabel(pts[0]["measure"])
+        ax.set_title(sc)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.outdir, "bench_error.png"), dpi=110)
+    print("table, data and plot in", args.outdir)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
