@@ -54,6 +54,9 @@ Particles buildParticles(const Geometry& g, double d, double re) {
     std::vector<Vec> solidPts;
     for (const auto& s : g.solids)
         forLattice(s.box, d, [&](const Vec& p) {
+            // A point on a face (a height that is an odd multiple of d/2) is
+            // not inside the solid: as a dummy it would stand in the open.
+            if (!strictlyInside(s.box, p)) return;
             // A point shared by two overlapping shapes is taken once, by the first.
             for (const auto& o : g.solids) {
                 if (&o == &s) break;

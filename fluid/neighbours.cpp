@@ -76,6 +76,9 @@ void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
     // concatenated in thread order: one search pass, deterministic output.
     auto& local = out.scratch;
     local.resize(static_cast<std::size_t>(nThreads));
+    // Thread 0 writes its rows into the old list's storage, which then becomes
+    // the new list: the rows are copied once fewer and held once fewer.
+    std::swap(out.index, local[0]);
 #pragma omp parallel num_threads(nThreads)
     {
         const int t = threadIndex();
@@ -90,7 +93,9 @@ void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
                 forEachAdjacentRun(cells, cells.cellCoord(pi), [&](std::uint32_t first, std::uint32_t last) {
                     // Room for every candidate, then a branch-free append: a hit
                     // rate near 1/3 would mispredict a branch half the time.
-                    if (buf.size() < used + (last - first)) buf.resize(2 * (used + (last - first)));
+                    // Grown by a quarter: doubling would leave up to half of a
+                    // buffer as large as the list unused (memory per particle).
+                    if (buf.size() < used + (last - first)) buf.resize((used + (last - first)) * 5 / 4 + 64);
                     std::uint32_t* dst = buf.data();
                     for (std::uint32_t s = first; s < last; ++s) {
                         const std::uint32_t j = cells.sorted[s];
@@ -105,12 +110,14 @@ void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
 #pragma omp single
         {
             for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-            out.index.resize(out.offset[n]);
+            local[0].resize(out.offset[n]);  // thread 0's rows are already in place
         }
         // Each thread's rows start where its first row's offset says.
-        std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used),
-                  out.index.begin() + static_cast<std::ptrdiff_t>(out.offset[begin]));
+        if (t > 0)
+            std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used),
+                      local[0].begin() + static_cast<std::ptrdiff_t>(out.offset[begin]));
     }
+    std::swap(out.index, local[0]);
 }
 
 }  // namespace emps

@@ -1,17 +1,24 @@
 #include "fluid/particles.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <new>
+#include <type_traits>
 
 namespace emps {
 
 namespace {
+// One scratch buffer of raw bytes serves every field (the widest is 16 bytes
+// per particle), instead of one buffer per type.
 template <class T>
-void applyOrder(std::vector<T>& field, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
-    scratch.resize(order.size());
+void applyOrder(std::vector<T>& field, const std::vector<std::uint32_t>& order, std::vector<std::byte>& bytes) {
+    static_assert(std::is_trivially_destructible_v<T> && alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
+    if (bytes.size() < order.size() * sizeof(T)) bytes.resize(order.size() * sizeof(T));
+    T* scratch = reinterpret_cast<T*>(bytes.data());
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = field[order[i]];
+    for (std::size_t i = 0; i < order.size(); ++i) new (scratch + i) T(field[order[i]]);
     // Copy back rather than swap, so the field keeps its reserved capacity.
-    std::copy(scratch.begin(), scratch.end(), field.begin());
+    std::copy(scratch, scratch + order.size(), field.begin());
 }
 
 template <class T>
@@ -44,19 +51,15 @@ void Particles::add(const Vec& p, const Vec& v, Kind k, std::int32_t bodyIndex) 
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
-    // Scratch buffers keep their capacity across calls: no allocation once warm.
-    static thread_local std::vector<Vec> sv;
-    static thread_local std::vector<double> sd;
-    static thread_local std::vector<Kind> sk;
-    static thread_local std::vector<std::int64_t> si;
-    static thread_local std::vector<std::int32_t> sb;
-    applyOrder(pos, order, sv);
-    applyOrder(vel, order, sv);
-    applyOrder(pressure, order, sd);
-    applyOrder(numberDensity, order, sd);
-    applyOrder(kind, order, sk);
-    applyOrder(id, order, si);
-    applyOrder(body, order, sb);
+    // The scratch keeps its capacity across calls: no allocation once warm.
+    static thread_local std::vector<std::byte> s;
+    applyOrder(pos, order, s);
+    applyOrder(vel, order, s);
+    applyOrder(pressure, order, s);
+    applyOrder(numberDensity, order, s);
+    applyOrder(kind, order, s);
+    applyOrder(id, order, s);
+    applyOrder(body, order, s);
 }
 
 std::size_t Particles::removeFlagged(const std::vector<std::uint8_t>& flag) {

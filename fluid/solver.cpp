@@ -25,7 +25,6 @@ Solver::Solver(const FluidParams& params, Particles particles, const Box& domain
     grid_.origin = domain_.lo - Vec::Constant(grid_.cell);
     for (int a = 0; a < kDim; ++a)
         grid_.cells[a] = static_cast<int>(std::ceil((domain_.hi[a] - domain_.lo[a]) / grid_.cell)) + 2;
-    force_.assign(p_.size(), Vec::Zero());
 }
 
 void Solver::buildLists() {

@@ -1,0 +1,46 @@
+// Peak memory per particle (issue 5): a still tank of N particles is built
+// and stepped; the peak resident set size divided by N is what a particle
+// costs (state, neighbour rows, per-pair weights, scratch).
+//   ./build/bench/emps_memory [N ...]     (default 1e6 and 1e7)
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include "cases/case_file.hpp"
+#include "cases/scene.hpp"
+#include "fluid/solver.hpp"
+
+namespace {
+double peakBytes() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) * 1024.0;  // Linux reports KiB
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<double> counts;
+    for (int a = 1; a < argc; ++a) counts.push_back(std::atof(argv[a]));
+    if (counts.empty()) counts = {1e6, 1e7};
+    std::printf("%12s %12s %14s %14s %16s\n", "particles", "fluid", "state B/part", "peak B/part", "peak GiB");
+    for (double want : counts) {
+        // A square tank 1 m wide, water 0.9 m deep: N ~ (0.9 / d^2) fluid particles.
+        const double d = std::sqrt(0.9 / want);
+        const std::vector<std::string> set = {fmt::format("particles.spacing={}", d), fmt::format("time.dt={}", 0.3 * d / 15.0),
+                                              "tank.width=1.0", "tank.height=1.0", "water.depth=0.9"};
+        const double before = peakBytes();
+        emps::Scene scene = emps::buildScene(emps::loadCaseTable(EMPS_SOURCE_DIR "/cases/hydrostatic.toml", set));
+        const std::size_t n = scene.particles.size();
+        emps::Solver solver(scene.fluid, std::move(scene.particles), scene.domain);
+        scene.particles = {};
+        for (int k = 0; k < 2; ++k) solver.step();
+        const auto& p = solver.particles();
+        const double state = static_cast<double>(p.pos.capacity() * sizeof(emps::Vec) * 2 +
+                                                 p.pressure.capacity() * sizeof(double) * 2 + p.kind.capacity() +
+                                                 p.id.capacity() * sizeof(std::int64_t) + p.body.capacity() * sizeof(std::int32_t));
+        const double peak = peakBytes() - before;
+        std::printf("%12zu %12zu %14.0f %14.0f %16.2f\n", n, p.count(emps::Kind::Fluid), state / n, peak / n, peak / (1 << 30));
+    }
+}
