@@ -9,17 +9,15 @@ usage: bench_error.py CLI OUTDIR [--quick]
 
 References: the still tank against rho g H; the dam-break front against
 Martin & Moyce (1952) (../shared/data), mean |Z - Z_MM| / Z_MM over their
-points with 0.5 < T < 3; the drop jet against its own discharge balance
-|q_out / q_in - 1| and the paper's tailwater 11.27 cm.
+points with 0.5 < T < 3; the drop jet against the paper's tailwater
+11.27 cm (|h / 11.27 cm - 1|, after 10 s).
 """
 import argparse
-import csv
 import json
 import math
 import os
 import subprocess
 import sys
-import time
 
 import matplotlib
 matplotlib.use("Agg")
@@ -32,7 +30,7 @@ C = 15.0  # m/s, the cases' sound speed; dt = courant * d / c
 def cases(quick):
     tank = [0.02, 0.01, 0.005] + ([] if quick else [0.0025])
     dam = [0.01, 0.005, 0.0025] + ([] if quick else [0.00125])
-    jet = [0.02, 0.01] + ([] if quick else [0.005])
+    jet = [0.0125, 0.01] + ([] if quick else [0.005])  # whole layers in the 5 cm inflow
     out = []
     for d in tank:
         out.append(("hydrostatic", f"d={d*1000:g}mm", [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}"], None))
@@ -47,7 +45,8 @@ def cases(quick):
         out.append(("dam_break", f"d=5mm {opt}", ["particles.spacing=0.005", f"time.dt={0.3*0.005/C:.6g}"] + sets, None))
     for d in jet:
         out.append(("drop_jet", f"d={d*1000:g}mm",
-                    [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}", "diagnostics.average_window=3"], 10.0))
+                    [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}", "diagnostics.average_window=3",
+                     f"diagnostics.grid_cell={max(0.01, d)}"], 10.0))
     return out
 
 
@@ -74,8 +73,7 @@ def error(scene, s):
                     errs.append(abs(x / a - Z) / Z)
                     break
         return sum(errs) / len(errs), "mean |Z - Z_MM| / Z_MM"
-    balance = abs(s["discharge_out"] / s["discharge_in"] - 1)
-    return balance, "|q_out / q_in - 1|"
+    return abs(s["tailwater_depth"] / 0.1127 - 1), "|h_tail / 11.27 cm - 1|"
 
 
 def pareto(points):
@@ -103,19 +101,26 @@ def main():
             cmd += ["--set", s]
         if end:
             cmd += ["--end-time", str(end)]
-        t0 = time.time()
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        wall = time.time() - t0
-        summary = json.load(open(os.path.join(run_dir, "summary.json"))) if proc.returncode in (0, 3) else None
+        # A configuration already run with the same command is not run again
+        # (rerun a point by deleting its folder).
+        stamp = os.path.join(run_dir, "command.txt")
+        if os.path.exists(stamp) and open(stamp).read() == " ".join(cmd[1:]):
+            code, err_text = 0, ""
+        else:
+            proc = subprocess.run(cmd, capture_output=True, text=True)
+            code, err_text = proc.returncode, proc.stderr
+            if code == 0:
+                open(stamp, "w").write(" ".join(cmd[1:]))
+        summary = json.load(open(os.path.join(run_dir, "summary.json"))) if code in (0, 3) else None
         if summary is None or summary["status"] != "ok":
-            print(f"{scene} {label}: failed ({proc.stderr.strip().splitlines()[-1] if proc.stderr else proc.returncode})")
+            print(f"{scene} {label}: failed ({err_text.strip().splitlines()[-1] if err_text else code})")
             continue
         err, what = error(scene, summary)
         row = {"scene": scene, "config": label, "wall": summary["wall_seconds"], "error": err, "measure": what,
                "particles": summary["particles"], "steps": summary["steps"],
                "particle_steps_per_second": summary["particle_steps_per_second"]}
         if scene == "drop_jet":
-            row["tailwater_error_cm"] = abs(summary["tailwater_depth"] - 0.1127) * 100
+            row["balance"] = abs(summary["discharge_out"] / summary["discharge_in"] - 1)
         results.append(row)
         print(f"{scene:12s} {label:18s} {row['wall']:8.1f} s  error {err:.4f}", flush=True)
     json.dump(results, open(os.path.join(args.outdir, "bench_error.json"), "w"), indent=1)
@@ -127,7 +132,7 @@ def main():
             pts = [r for r in results if r["scene"] == sc]
             front = pareto(pts)
             for r in pts:
-                extra = f" (tailwater off by {r['tailwater_error_cm']:.2f} cm)" if "tailwater_error_cm" in r else ""
+                extra = f" (discharge balance {r['balance']:.4f})" if "balance" in r else ""
                 md.write(f"| {sc} | {r['config']} | {r['particles']} | {r['steps']} | {r['wall']:.1f} | "
                          f"{r['error']:.4f}{extra} | {r['measure']} | {'yes' if r in front else ''} |\n")
     fig, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 4))
