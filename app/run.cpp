@@ -162,6 +162,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         blocks = std::make_unique<BlockCoupling>(scene.blocks, fixed, scene.fluid.spacing, scene.fluid.gravity,
                                                  scene.rigidSubsteps, scene.rigidMargin);
         blocks->addParticles(initial);
+        blocks->setUplift(scene.rigidUplift, scene.fluid.density, scene.fluid.influenceRatio * scene.fluid.spacing);
     }
     std::optional<Checkpoint> resumed;
     if (opt.resume) {

@@ -25,7 +25,7 @@ double cross(const Vec& r, const Vec& f) { return r[0] * f[kUp] - r[kUp] * f[0];
 
 BlockCoupling::BlockCoupling(const std::vector<BlockSpec>& blocks, const std::vector<Box>& fixed, double spacing,
                              const Vec& gravity, int substeps, double margin)
-    : specs_(blocks), d_(spacing), substeps_(substeps) {
+    : specs_(blocks), d_(spacing), substeps_(substeps), fixed_(fixed), gravity_(gravity.norm()) {
     if (substeps < 1) throw std::invalid_argument("rigid substeps must be >= 1");
     world_ = std::make_unique<rigid::World>(toRigid(gravity), margin);
     for (const auto& b : fixed)
@@ -95,9 +95,66 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
         force_[b] += f[i];
         torque_[b] += cross(p.pos[i] - centre[b], f[i]);
     }
+    if (uplift_) {
+        std::vector<rigid::State> st;
+        for (int body : bodies_) st.push_back(world_->state(body));
+        addUplift(p, st);
+    }
     for (std::size_t b = 0; b < bodies_.size(); ++b) world_->setLoad(bodies_[b], toRigid(force_[b]), torque_[b]);
     world_->step(dt, substeps_);
     place(p);
+}
+
+// Uplift on a permeable bed: a block that rests flat on a solid (its base
+// within d/2 of the solid's top, tilted less than 0.1 rad) covers pore water.
+// Its pressure is taken hydrostatic from the water depth beside the block,
+// p = rho0 |g| h, h from the water's volume in a window 3 d wide on each side
+// (N d^2 / 3 d, as the tailwater depth is measured), r_e away from the block
+// (closer, the fluid thins next to the block's particles: 3.5% less water),
+// linear between the two sides under the base. Its resultant p_mean w acts along the base normal,
+// with torque (p_R - p_L) w^2 / 12 about the centre; the flow's own pressure
+// on the top and sides comes from the particles as before, so a fast flow
+// over the block (low pressure on top) lifts it. Why not the fluid's pressure
+// at the corners: the net of uplift and top load is a small difference of
+// large forces (31 N/m of 157 N/m for the resting block), and the wall
+// pressure beside a corner is 3-15% off; the depth is right to 0.5%.
+// Once a block lifts or tips, water reaches the base as particles instead.
+void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State>& st) {
+    const std::size_t nb = specs_.size();
+    const double window = 3 * d_, gap = upliftGap_;
+    std::vector<double> bed(nb, -1e30), left(nb), right(nb), count(2 * nb, 0.0);
+    std::vector<std::uint8_t> sealed(nb, 0);
+    for (std::size_t b = 0; b < nb; ++b) {
+        const Vec c = fromRigid(st[b].center);
+        const double a = st[b].angle, w = specs_[b].size[0], h = specs_[b].size[kUp];
+        for (const auto& box : fixed_)
+            if (box.lo[0] < c[0] && c[0] < box.hi[0] && box.hi[kUp] <= c[kUp]) bed[b] = std::max(bed[b], box.hi[kUp]);
+        const double halfW = 0.5 * (std::abs(std::cos(a)) * w + std::abs(std::sin(a)) * h);
+        const double base = c[kUp] - 0.5 * (std::abs(std::cos(a)) * h + std::abs(std::sin(a)) * w);
+        sealed[b] = std::abs(a) < 0.1 && base - bed[b] < 0.5 * d_;
+        left[b] = c[0] - halfW;
+        right[b] = c[0] + halfW;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != Kind::Fluid && p.kind[i] != Kind::Inflow) continue;
+        const Vec& x = p.pos[i];
+        for (std::size_t b = 0; b < nb; ++b) {
+            if (!sealed[b] || x[kUp] < bed[b]) continue;
+            if (x[0] > left[b] - gap - window && x[0] < left[b] - gap) count[2 * b] += 1;
+            if (x[0] > right[b] + gap && x[0] < right[b] + gap + window) count[2 * b + 1] += 1;
+        }
+    }
+    const double perParticle = fluidDensity_ * gravity_ * d_ * d_ / window;  // rho |g| (d^2 / window)
+    for (std::size_t b = 0; b < nb; ++b) {
+        if (!sealed[b]) continue;
+        const double pl = perParticle * count[2 * b], pr = perParticle * count[2 * b + 1];
+        const double w = specs_[b].size[0], a = st[b].angle;
+        Vec normal = Vec::Zero();
+        normal[0] = -std::sin(a);
+        normal[kUp] = std::cos(a);
+        force_[b] += 0.5 * (pl + pr) * w * normal;
+        torque_[b] += (pr - pl) * w * w / 12.0;
+    }
 }
 
 BlockCoupling::State BlockCoupling::state() const {

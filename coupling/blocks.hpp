@@ -44,6 +44,10 @@ public:
     // After a fluid step: load from the boundary forces, Bullet step, rigid move.
     void afterStep(Particles& p, const std::vector<Vec>& boundaryForce, double dt);
     void record(double time);  // appends a sample per block (at output times)
+    // Permeable bed: a block resting on it feels the pore-water pressure under
+    // its base (off: the bed is impermeable and no water reaches the base).
+    // The depth beside the block is read r_e away from it (re: influence radius).
+    void setUplift(bool on, double fluidDensity, double re) { uplift_ = on, fluidDensity_ = fluidDensity, upliftGap_ = re; }
 
     std::size_t count() const { return specs_.size(); }
     const std::vector<BlockSpec>& specs() const { return specs_; }
@@ -63,6 +67,7 @@ public:
 
 private:
     void place(Particles& p) const;
+    void addUplift(const Particles& p, const std::vector<rigid::State>& st);
 
     std::vector<BlockSpec> specs_;
     double d_;
@@ -74,6 +79,9 @@ private:
     std::vector<Vec> force_;
     std::vector<double> torque_;
     std::vector<std::vector<BlockSample>> history_;
+    std::vector<Box> fixed_;
+    bool uplift_ = false;
+    double gravity_, fluidDensity_ = 1000, upliftGap_ = 0;
 };
 
 }  // namespace emps

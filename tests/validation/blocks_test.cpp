@@ -49,18 +49,34 @@ TEST(RestingBlock, StaysPut) {
     EXPECT_LT(b["max_rotation"].get<double>(), 0.01);
 }
 
-// The issue asks that the resting block feel a vertical fluid force equal to
-// its buoyancy (rho g V) within 5%. On an impermeable bed the water cannot
-// reach the block's underside: the fluid pushes on its top and sides only, so
-// the model gives a net downward force instead (docs/validation.md). Kept as
-// the stated criterion, label known_discrepancy.
-TEST(RestingBlockKnownDiscrepancy, VerticalFluidForceIsBuoyancy) {
-    const RunResult& r = resting();
+namespace {
+double meanVerticalForce(const RunResult& r) {
     const auto& fz = r.series.at("block0_fz");
     double sum = 0;
     int n = 0;
     for (const auto& [t, v] : fz)
         if (t >= 1.5) sum += v, ++n;
+    return sum / n;
+}
+}  // namespace
+
+// On the shipped case's permeable bed (rigid.uplift: pore pressure under the
+// base from the water depth beside the block) the vertical fluid force is the
+// buoyancy rho g V (issue 4), within 5%, averaged over 1.5-3 s. Measured -2.7%:
+// the top load is 0.7% above rho g (H - h) w, and the net is a small
+// difference of large forces (31 of 157 N/m).
+TEST(RestingBlock, VerticalFluidForceIsBuoyancyOnAPermeableBed) {
     const double buoyancy = 1000 * 9.81 * 0.08 * 0.04;
-    EXPECT_NEAR(sum / n, buoyancy, 0.05 * buoyancy);
+    EXPECT_NEAR(meanVerticalForce(resting()), buoyancy, 0.05 * buoyancy);
+}
+
+// On an impermeable bed no water reaches the base: the fluid pushes the block
+// down with the weight of the water above it, rho g (H - h) w (analytic;
+// within 5%, measured +0.7%). Buoyancy does not apply there.
+TEST(RestingBlock, VerticalFluidForceOnAnImpermeableBedIsTheWaterAbove) {
+    const RunResult r = cases_test::runCase("resting_block.toml", {"rigid.uplift=false"});
+    ASSERT_EQ(r.status, "ok");
+    EXPECT_LT(r.summary["blocks"][0]["max_displacement"].get<double>(), 0.01 * 0.04);
+    const double above = -1000 * 9.81 * (0.2 - 0.04) * 0.08;
+    EXPECT_NEAR(meanVerticalForce(r), above, 0.05 * std::abs(above));
 }
