@@ -106,23 +106,24 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
 }
 
 // Uplift on a permeable bed: a block that rests flat on a solid (its base
-// within d/2 of the solid's top, tilted less than 0.1 rad) covers pore water.
-// Its pressure is taken hydrostatic from the water depth beside the block,
-// p = rho0 |g| h, h from the water's volume in a window 3 d wide on each side
-// (N d^2 / 3 d, as the tailwater depth is measured), r_e away from the block
-// (closer, the fluid thins next to the block's particles: 3.5% less water),
-// linear between the two sides under the base. Its resultant p_mean w acts along the base normal,
-// with torque (p_R - p_L) w^2 / 12 about the centre; the flow's own pressure
-// on the top and sides comes from the particles as before, so a fast flow
-// over the block (low pressure on top) lifts it. Why not the fluid's pressure
-// at the corners: the net of uplift and top load is a small difference of
-// large forces (31 N/m of 157 N/m for the resting block), and the wall
-// pressure beside a corner is 3-15% off; the depth is right to 0.5%.
-// Once a block lifts or tips, water reaches the base as particles instead.
+// within d/2 of the solid's top, tilted less than 0.1 rad) covers pore water
+// at the pressure of the water at the bed beside it. That pressure is the mean
+// over the fluid particles in a window 3 d wide, r_e away from each side
+// (outside the block's kernel support, where the fluid thins) and in the
+// lowest 2 d, each particle's pressure carried down to the bed hydrostatically.
+// Under the base it is taken linear between the two sides; its resultant
+// p_mean w acts along the base normal, with torque (p_R - p_L) w^2 / 12 about
+// the centre. The flow's pressure on the top and sides comes from the
+// particles, so fast flow over the block (low pressure on top) lifts it.
+// Why the particles' pressure and not a hydrostatic one from the depth: the
+// uplift must build up with the fluid's own pressure (a weakly compressible
+// column starts at zero pressure; a depth-based uplift threw every block off
+// in the first 0.5 s of a run). Once a block lifts or tips, water reaches the
+// base as particles instead.
 void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State>& st) {
     const std::size_t nb = specs_.size();
     const double window = 3 * d_, gap = upliftGap_;
-    std::vector<double> bed(nb, -1e30), left(nb), right(nb), count(2 * nb, 0.0);
+    std::vector<double> bed(nb, -1e30), left(nb), right(nb), count(2 * nb, 0.0), sum(2 * nb, 0.0);
     std::vector<std::uint8_t> sealed(nb, 0);
     for (std::size_t b = 0; b < nb; ++b) {
         const Vec c = fromRigid(st[b].center);
@@ -136,18 +137,19 @@ void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State
         right[b] = c[0] + halfW;
     }
     for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.kind[i] != Kind::Fluid && p.kind[i] != Kind::Inflow) continue;
+        if (p.kind[i] != Kind::Fluid) continue;
         const Vec& x = p.pos[i];
         for (std::size_t b = 0; b < nb; ++b) {
-            if (!sealed[b] || x[kUp] < bed[b]) continue;
-            if (x[0] > left[b] - gap - window && x[0] < left[b] - gap) count[2 * b] += 1;
-            if (x[0] > right[b] + gap && x[0] < right[b] + gap + window) count[2 * b + 1] += 1;
+            if (!sealed[b] || x[kUp] < bed[b] || x[kUp] > bed[b] + 2 * d_) continue;
+            const double atBed = p.pressure[i] + fluidDensity_ * gravity_ * (x[kUp] - bed[b]);
+            if (x[0] > left[b] - gap - window && x[0] < left[b] - gap) count[2 * b] += 1, sum[2 * b] += atBed;
+            if (x[0] > right[b] + gap && x[0] < right[b] + gap + window) count[2 * b + 1] += 1, sum[2 * b + 1] += atBed;
         }
     }
-    const double perParticle = fluidDensity_ * gravity_ * d_ * d_ / window;  // rho |g| (d^2 / window)
     for (std::size_t b = 0; b < nb; ++b) {
         if (!sealed[b]) continue;
-        const double pl = perParticle * count[2 * b], pr = perParticle * count[2 * b + 1];
+        const double pl = count[2 * b] > 0 ? sum[2 * b] / count[2 * b] : 0.0;
+        const double pr = count[2 * b + 1] > 0 ? sum[2 * b + 1] / count[2 * b + 1] : 0.0;
         const double w = specs_[b].size[0], a = st[b].angle;
         Vec normal = Vec::Zero();
         normal[0] = -std::sin(a);

@@ -7,27 +7,10 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "tank_case.hpp"
+
 namespace {
-const char* kTank = R"(name = "cli"
-scene = "hydrostatic"
-gravity = [0.0, -9.81]
-[particles]
-spacing = 0.02
-influence_ratio = 2.1
-[time]
-dt = 4.0e-4
-end = 0.02
-output_interval = 0.01
-[fluid]
-density = 1000.0
-viscosity = 1.0e-6
-sound_speed = 15.0
-[tank]
-width = 0.2
-height = 0.2
-[water]
-depth = 0.1
-)";
+
 
 struct Outcome {
     int code;       // exit code, or -signal when killed by one
@@ -73,12 +56,12 @@ TEST(CommandLine, GoodCaseChecksAndRuns) {
 
 TEST(CommandLine, EachClassOfBadInputIsRefusedWithItsMessage) {
     expectRefused(cli("check /nonexistent/case.toml"), "/nonexistent/case.toml");
-    expectRefused(checkEdited("end = 0.02", "end = = 0.02"), "line 9");
+    expectRefused(checkEdited("end = 0.1", "end = = 0.1"), "line 9");
     expectRefused(checkEdited("density = 1000.0", "densty = 1000.0"), "densty");
     expectRefused(checkEdited("spacing = 0.02", "spacing = -0.02"), "particles.spacing");
     expectRefused(checkEdited("influence_ratio = 2.1", "influence_ratio = 1.2"), "[1.5, 4]");
-    expectRefused(checkEdited("dt = 4.0e-4", "dt = 1.0e-3"), "acoustic CFL");
-    expectRefused(checkEdited("viscosity = 1.0e-6", "viscosity = 0.5"), "viscous limit");
+    expectRefused(checkEdited("dt = 2.0e-4", "dt = 1.0e-3"), "acoustic CFL");
+    expectRefused(checkEdited("viscosity = 1.0e-6", "viscosity = 1.0"), "viscous limit");
     expectRefused(checkEdited("sound_speed = 15.0", "sound_speed = 4.0"), "Mach");  // u_max = sqrt(2 g 0.1) = 1.4 m/s
     expectRefused(checkEdited("depth = 0.1", "depth = -0.1"), "water.depth");
     expectRefused(checkEdited("depth = 0.1", "depth = 0.3"), "tank");

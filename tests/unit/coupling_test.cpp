@@ -60,11 +60,11 @@ TEST(Coupling, InsideTestFollowsTheRotatedBlock) {
     EXPECT_FALSE(bc.inside(v2(0.04, 0.0)));
 }
 
-// Uplift on a permeable bed: water columns of known depth beside a block that
-// rests on a fixed bed give the pore-pressure resultant rho g h_mean w along
-// the base normal and the torque (p_R - p_L) w^2 / 12; a block lifted off the
-// bed gets none.
-TEST(Coupling, UpliftFromTheWaterDepthBesideARestingBlock) {
+// Uplift on a permeable bed: fluid beside a block resting on a fixed bed,
+// with the hydrostatic pressures of 0.1 m of water on the left and 0.2 m on
+// the right, gives the pore-pressure resultant rho g h_mean w along the base
+// normal and the torque (p_R - p_L) w^2 / 12; a block lifted off the bed gets none.
+TEST(Coupling, UpliftFromThePressureBesideARestingBlock) {
     const double d = 0.01, re = 0.021, w = 0.06, h = 0.04, rho = 1000, g = 9.81;
     for (double lift : {0.0, 0.02}) {
         BlockSpec spec{v2(0.5, 0.5 * h + lift), v2(w, h), 0.0, 2000.0, 0.5};
@@ -73,19 +73,19 @@ TEST(Coupling, UpliftFromTheWaterDepthBesideARestingBlock) {
         bc.setUplift(true, rho, re);
         Particles p;
         bc.addParticles(p);
-        const std::size_t blockParticles = p.size();
-        // Columns 3 d wide, r_e beyond each side: 10 rows left (h = 0.1 m), 20 right (0.2 m).
+        // Two rows of three columns in each window (r_e beyond each side).
         for (int side = 0; side < 2; ++side)
             for (int c = 0; c < 3; ++c)
-                for (int k = 0; k < (side ? 20 : 10); ++k) {
+                for (int k = 0; k < 2; ++k) {
                     const double x = side ? 0.5 + 0.5 * w + re + (c + 0.5) * d : 0.5 - 0.5 * w - re - (c + 0.5) * d;
-                    p.add(v2(x, (k + 0.5) * d), Vec::Zero(), Kind::Fluid);
+                    const double z = (k + 0.5) * d, depth = side ? 0.2 : 0.1;
+                    p.add(v2(x, z), Vec::Zero(), Kind::Fluid);
+                    p.pressure.back() = rho * g * (depth - z);
                 }
         bc.afterStep(p, std::vector<Vec>(p.size(), Vec::Zero()), 1e-6);
         bc.record(0);
         const double pl = rho * g * 0.1, pr = rho * g * 0.2;
         const Vec F = bc.lastForce()[0];
-        EXPECT_EQ(p.size() - blockParticles, 90u);
         if (lift == 0.0) {
             EXPECT_NEAR(F[kUp], 0.5 * (pl + pr) * w, 1e-9);
             EXPECT_NEAR(bc.history()[0].back().torque, (pr - pl) * w * w / 12, 1e-9);
