@@ -163,6 +163,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
                                                  scene.rigidSubsteps, scene.rigidMargin);
         blocks->addParticles(initial);
         blocks->setUplift(scene.rigidUplift, scene.fluid.density, scene.fluid.influenceRatio * scene.fluid.spacing);
+        blocks->setReleaseTime(scene.rigidRelease);
     }
     std::optional<Checkpoint> resumed;
     if (opt.resume) {
@@ -235,7 +236,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         solver.setBoundaryForces(blocks || metrics.samples(solver.steps() + 1));
         solver.step();
         particleSteps += static_cast<double>(solver.particles().size());
-        if (blocks) blocks->afterStep(solver.particles(), solver.boundaryForce(), dt);
+        if (blocks) blocks->afterStep(solver.particles(), solver.boundaryForce(), dt, solver.time());
         if (channel) channel->afterStep(solver.particles(), dt);
         metrics.afterStep(solver, channel.get());
         // A blow-up or a signal ends the run with a last frame and a status that

@@ -148,6 +148,7 @@ void readBlocks(const CaseReader& in, Scene& s) {
     if (s.rigidSubsteps < 1) in.fail("rigid.substeps", "must be >= 1");
     s.rigidMargin = in.number("rigid.margin", s.rigidMargin);
     s.rigidUplift = in.flag("rigid.uplift", s.rigidUplift);
+    s.rigidRelease = in.nonNegative("rigid.release_time", s.rigidRelease);
     double smallest = 1e30;
     for (const auto& b : s.blocks) smallest = std::min(smallest, b.size.minCoeff());
     // Bullet's contact sits within the margin of the surface: 5% of a block is

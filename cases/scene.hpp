@@ -44,6 +44,7 @@ struct Scene {
     int rigidSubsteps = 10;         // Bullet steps per fluid step
     double rigidMargin = 1e-3;      // Bullet collision margin, m
     bool rigidUplift = false;       // permeable bed: pore pressure under resting blocks
+    double rigidRelease = 0;        // s: blocks held until then
     double motionThreshold = 1e-3;  // m: a block "moves" once displaced this far
     double dislodgedFraction = 0.5; // of its size: displaced this far, a block is dislodged
     double dislodgedAngle = 0.5236; // rad (30 degrees): or rotated this far

@@ -83,7 +83,7 @@ void BlockCoupling::place(Particles& p) const {
     }
 }
 
-void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt) {
+void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt, double time) {
     std::fill(force_.begin(), force_.end(), Vec::Zero());
     std::fill(torque_.begin(), torque_.end(), 0.0);
     std::vector<Vec> centre;
@@ -100,6 +100,7 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
         for (int body : bodies_) st.push_back(world_->state(body));
         addUplift(p, st);
     }
+    if (time <= release_) return;
     for (std::size_t b = 0; b < bodies_.size(); ++b) world_->setLoad(bodies_[b], toRigid(force_[b]), torque_[b]);
     world_->step(dt, substeps_);
     place(p);

@@ -3,6 +3,7 @@
 // Each block is a set of Kind::Block particles that move rigidly with it; the
 // fluid's pair forces on them, summed per block about its centre of mass, are
 // the load Bullet integrates, and Bullet's new pose moves the particles.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -41,13 +42,21 @@ public:
     void addParticles(Particles& p);
     // True where p lies inside a block (the initial water leaves them out).
     bool inside(const Vec& p) const;
-    // After a fluid step: load from the boundary forces, Bullet step, rigid move.
-    void afterStep(Particles& p, const std::vector<Vec>& boundaryForce, double dt);
+    // After a fluid step: load from the boundary forces, Bullet step, rigid
+    // move. time: the fluid's clock after the step (blocks are held until the
+    // release time).
+    void afterStep(Particles& p, const std::vector<Vec>& boundaryForce, double dt,
+                   double time = std::numeric_limits<double>::infinity());
     void record(double time);  // appends a sample per block (at output times)
     // Permeable bed: a block resting on it feels the pore-water pressure under
     // its base (off: the bed is impermeable and no water reaches the base).
     // The depth beside the block is read r_e away from it (re: influence radius).
     void setUplift(bool on, double fluidDensity, double re) { uplift_ = on, fluidDensity_ = fluidDensity, upliftGap_ = re; }
+    // Blocks stay where they are (loads still summed and recorded) until the
+    // fluid's clock passes t: the weakly compressible water starts from zero
+    // pressure and needs ~0.2 s of acoustic settling, which is no load a real
+    // block ever sees.
+    void setReleaseTime(double t) { release_ = t; }
 
     std::size_t count() const { return specs_.size(); }
     const std::vector<BlockSpec>& specs() const { return specs_; }
@@ -81,6 +90,7 @@ private:
     std::vector<std::vector<BlockSample>> history_;
     std::vector<Box> fixed_;
     bool uplift_ = false;
+    double release_ = 0;
     double gravity_, fluidDensity_ = 1000, upliftGap_ = 0;
 };
 
