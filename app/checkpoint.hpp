@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "coupling/blocks.hpp"
 #include "fluid/particles.hpp"
 
 namespace emps {
@@ -23,5 +24,8 @@ void writeCheckpoint(const std::string& dir, const Checkpoint& c);
 // Throws CaseError when dir holds no checkpoint.
 Checkpoint readCheckpoint(const std::string& dir);
 std::string checkpointPath(const std::string& dir);
+// The blocks' part of a checkpoint (poses, velocities, loads, histories).
+nlohmann::json blocksToJson(const BlockCoupling::State& s);
+BlockCoupling::State blocksFromJson(const nlohmann::json& j);
 
 }  // namespace emps

@@ -86,20 +86,16 @@ void BlockCoupling::place(Particles& p) const {
 void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt, double time) {
     std::fill(force_.begin(), force_.end(), Vec::Zero());
     std::fill(torque_.begin(), torque_.end(), 0.0);
-    std::vector<Vec> centre;
-    for (int body : bodies_) centre.push_back(fromRigid(world_->state(body).center));
+    std::vector<rigid::State> st;
+    for (int body : bodies_) st.push_back(world_->state(body));
     // Serial sum in particle order: deterministic for any thread count.
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.kind[i] != Kind::Block) continue;
         const auto b = static_cast<std::size_t>(p.body[i]);
         force_[b] += f[i];
-        torque_[b] += cross(p.pos[i] - centre[b], f[i]);
+        torque_[b] += cross(p.pos[i] - fromRigid(st[b].center), f[i]);
     }
-    if (uplift_) {
-        std::vector<rigid::State> st;
-        for (int body : bodies_) st.push_back(world_->state(body));
-        addUplift(p, st);
-    }
+    if (uplift_) addUplift(p, st);
     if (time <= release_) return;
     for (std::size_t b = 0; b < bodies_.size(); ++b) world_->setLoad(bodies_[b], toRigid(force_[b]), torque_[b]);
     world_->step(dt, substeps_);
