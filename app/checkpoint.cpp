@@ -12,13 +12,6 @@ namespace emps {
 std::string checkpointPath(const std::string& dir) { return dir + "/checkpoint.h5"; }
 
 namespace {
-Vec planar(double x, double z) {
-    Vec v = Vec::Zero();
-    v[0] = x;
-    v[kUp] = z;
-    return v;
-}
-
 nlohmann::json toJson(const rigid::State& s) {
     return {s.center.x(), s.center.y(), s.angle, s.velocity.x(), s.velocity.y(), s.angularVelocity};
 }

@@ -7,18 +7,10 @@ namespace emps {
 
 namespace {
 rigid::Vec2 toRigid(const Vec& v) { return {v[0], v[kUp]}; }
-Vec fromRigid(const rigid::Vec2& v) {
-    Vec o = Vec::Zero();
-    o[0] = v.x();
-    o[kUp] = v.y();
-    return o;
-}
+Vec fromRigid(const rigid::Vec2& v) { return planar(v.x(), v.y()); }
 // Rotation in the x-z plane, counter-clockwise by a.
 Vec rotate(const Vec& v, double a) {
-    Vec o = Vec::Zero();
-    o[0] = std::cos(a) * v[0] - std::sin(a) * v[kUp];
-    o[kUp] = std::sin(a) * v[0] + std::cos(a) * v[kUp];
-    return o;
+    return planar(std::cos(a) * v[0] - std::sin(a) * v[kUp], std::sin(a) * v[0] + std::cos(a) * v[kUp]);
 }
 double cross(const Vec& r, const Vec& f) { return r[0] * f[kUp] - r[kUp] * f[0]; }
 }  // namespace
@@ -148,10 +140,7 @@ void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State
         const double pl = count[2 * b] > 0 ? sum[2 * b] / count[2 * b] : 0.0;
         const double pr = count[2 * b + 1] > 0 ? sum[2 * b + 1] / count[2 * b + 1] : 0.0;
         const double w = specs_[b].size[0], a = st[b].angle;
-        Vec normal = Vec::Zero();
-        normal[0] = -std::sin(a);
-        normal[kUp] = std::cos(a);
-        force_[b] += 0.5 * (pl + pr) * w * normal;
+        force_[b] += 0.5 * (pl + pr) * w * planar(-std::sin(a), std::cos(a));
         torque_[b] += (pr - pl) * w * w / 12.0;
     }
 }

@@ -12,6 +12,14 @@ using IVec = Eigen::Matrix<int, kDim, 1>;
 // Index of the vertical axis (gravity acts along it): z in 2D (x-z plane) and 3D.
 inline constexpr int kUp = kDim - 1;
 
+// A vector in the vertical x-z plane (the other axis zero in 3D).
+inline Vec planar(double x, double z) {
+    Vec v = Vec::Zero();
+    v[0] = x;
+    v[kUp] = z;
+    return v;
+}
+
 // Calls f(k) for every integer point k with lo <= k <= hi (inclusive), first axis fastest.
 template <class F>
 void forEachIndex(const IVec& lo, const IVec& hi, F&& f) {

@@ -7,19 +7,10 @@
 
 using namespace emps;
 
-namespace {
-Vec v2(double x, double z) {
-    Vec v = Vec::Zero();
-    v[0] = x;
-    v[kUp] = z;
-    return v;
-}
-}  // namespace
-
 TEST(Coupling, KnownLoadGivesForceTorqueAndRigidMotion) {
     const double d = 0.01;
-    BlockSpec spec{v2(0.3, 0.5), v2(0.06, 0.04), 0.0, 2000.0, 0.5};
-    BlockCoupling bc({spec}, {}, d, v2(0, 0), 1, 1e-3);
+    BlockSpec spec{planar(0.3, 0.5), planar(0.06, 0.04), 0.0, 2000.0, 0.5};
+    BlockCoupling bc({spec}, {}, d, planar(0, 0), 1, 1e-3);
     Particles p;
     bc.addParticles(p);
     ASSERT_EQ(p.size(), 6u * 4u);
@@ -30,7 +21,7 @@ TEST(Coupling, KnownLoadGivesForceTorqueAndRigidMotion) {
     double sumX2 = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const double dx = p.pos[i][0] - spec.center[0];
-        f[i] = v2(fx0, fz0 + c * dx);
+        f[i] = planar(fx0, fz0 + c * dx);
         sumX2 += dx * dx;
     }
     const double dt = 1e-4;
@@ -54,10 +45,10 @@ TEST(Coupling, KnownLoadGivesForceTorqueAndRigidMotion) {
 }
 
 TEST(Coupling, InsideTestFollowsTheRotatedBlock) {
-    BlockSpec spec{v2(0, 0), v2(0.1, 0.02), M_PI / 2, 2000.0, 0.5};  // stood on end
-    BlockCoupling bc({spec}, {}, 0.01, v2(0, -9.81), 1, 1e-3);
-    EXPECT_TRUE(bc.inside(v2(0.0, 0.04)));
-    EXPECT_FALSE(bc.inside(v2(0.04, 0.0)));
+    BlockSpec spec{planar(0, 0), planar(0.1, 0.02), M_PI / 2, 2000.0, 0.5};  // stood on end
+    BlockCoupling bc({spec}, {}, 0.01, planar(0, -9.81), 1, 1e-3);
+    EXPECT_TRUE(bc.inside(planar(0.0, 0.04)));
+    EXPECT_FALSE(bc.inside(planar(0.04, 0.0)));
 }
 
 // Uplift on a permeable bed: fluid beside a block resting on a fixed bed,
@@ -67,9 +58,9 @@ TEST(Coupling, InsideTestFollowsTheRotatedBlock) {
 TEST(Coupling, UpliftFromThePressureBesideARestingBlock) {
     const double d = 0.01, re = 0.021, w = 0.06, h = 0.04, rho = 1000, g = 9.81;
     for (double lift : {0.0, 0.02}) {
-        BlockSpec spec{v2(0.5, 0.5 * h + lift), v2(w, h), 0.0, 2000.0, 0.5};
-        const Box bed{v2(0.0, -0.1), v2(1.0, 0.0)};
-        BlockCoupling bc({spec}, {bed}, d, v2(0, -g), 1, 1e-3);
+        BlockSpec spec{planar(0.5, 0.5 * h + lift), planar(w, h), 0.0, 2000.0, 0.5};
+        const Box bed{planar(0.0, -0.1), planar(1.0, 0.0)};
+        BlockCoupling bc({spec}, {bed}, d, planar(0, -g), 1, 1e-3);
         bc.setUplift(true, rho, re);
         Particles p;
         bc.addParticles(p);
@@ -79,7 +70,7 @@ TEST(Coupling, UpliftFromThePressureBesideARestingBlock) {
                 for (int k = 0; k < 2; ++k) {
                     const double x = side ? 0.5 + 0.5 * w + re + (c + 0.5) * d : 0.5 - 0.5 * w - re - (c + 0.5) * d;
                     const double z = (k + 0.5) * d, depth = side ? 0.2 : 0.1;
-                    p.add(v2(x, z), Vec::Zero(), Kind::Fluid);
+                    p.add(planar(x, z), Vec::Zero(), Kind::Fluid);
                     p.pressure.back() = rho * g * (depth - z);
                 }
         bc.afterStep(p, std::vector<Vec>(p.size(), Vec::Zero()), 1e-6);
