@@ -55,7 +55,8 @@ void readCommon(const CaseReader& in, Scene& s) {
     a.surfaceThreshold = in.positive("stability.surface_threshold", a.surfaceThreshold);
 }
 
-double acousticLimit(const FluidParams& f) { return f.aids.collision || f.aids.shifting ? kMaxAcousticCflAided : kMaxAcousticCfl; }
+bool aided(const FluidParams& f) { return f.aids.collision || f.aids.shifting; }
+double acousticLimit(const FluidParams& f) { return aided(f) ? kMaxAcousticCflAided : kMaxAcousticCfl; }
 
 // The limits refuse a case before the run; the stress sweeps
 // (docs/stability.md) turn them into warnings to find where the scheme fails.
@@ -69,7 +70,7 @@ void checkLimits(const CaseReader& in, const Scene& s) {
     const double cfl = f.soundSpeed * f.dt / f.spacing;
     if (cfl > acousticLimit(f) + 1e-12)
         limit("time.dt", fmt::format("breaks the acoustic CFL condition: c dt / d = {:.3g} > {}{}", cfl, acousticLimit(f),
-                                     f.aids.collision || f.aids.shifting ? "" : " (0.4 with a stability aid on)"));
+                                     aided(f) ? "" : fmt::format(" ({} with a stability aid on)", kMaxAcousticCflAided)));
     const double vis = f.viscosity * f.dt / (f.spacing * f.spacing);
     if (vis > kMaxViscousNumber)
         limit("time.dt", fmt::format("breaks the viscous limit: nu dt / d^2 = {:.3g} > {:.3g}", vis, kMaxViscousNumber));

@@ -35,10 +35,11 @@ void Solver::collide() {
             const Vec r = p_.pos[j] - pi;
             const double r2 = r.squaredNorm();
             if (r2 >= lim2 || r2 == 0.0) continue;
-            const double approach = (ui - p_.vel[j]).dot(r) / std::sqrt(r2);  // > 0: closing in
+            const double dist = std::sqrt(r2);
+            const double approach = (ui - p_.vel[j]).dot(r) / dist;  // > 0: closing in
             if (approach <= 0.0) continue;
             const double share = isFluid(p_.kind[j]) ? 0.5 : 1.0;
-            du -= share * (1.0 + e) * approach * r / std::sqrt(r2);
+            du -= share * (1.0 + e) * approach * r / dist;
         }
         delta_[i] = du;
     }
