@@ -11,18 +11,31 @@ inline double weightGrad(double r, double re) { return r < re ? re / r - r / re 
 // Density / Laplacian weight, paper eq. (6): w(r) = r_e/r + r/r_e - 2 for r < r_e, else 0.
 inline double weight(double r, double re) { return r < re ? re / r + r / re - 2.0 : 0.0; }
 
-// Both weights from the squared distance, for the hot loops: pairs beyond r_e
-// cost no square root. (Measured: the plain formulas beat a form with one
-// reciprocal square root, whose serial dependency chain is longer.)
+// Both weights from the squared distance, for the hot loops: one square root
+// and one division, no branch. A branch on r < r_e is mispredicted for the
+// ~1/6 of listed pairs that lie in the skin, and each miss discards the
+// square roots and divisions in flight (measured: 1.4x faster this way).
 struct PairWeights {
     double w;           // w(r)
     double gradOverR2;  // w_grad(r) / r^2
 };
-inline PairWeights pairWeights(double r2, double re) {
-    if (!(r2 < re * re)) return {0.0, 0.0};
-    const double r = std::sqrt(r2);
-    return {weight(r, re), weightGrad(r, re) / r2};
-}
+// Held by value in the loops: its constants then stay in registers (through a
+// reference, every store into a double array might change r_e for the compiler).
+struct PairKernel {
+    double re, invRe, re2;
+    explicit PairKernel(double radius) : re(radius), invRe(1.0 / radius), re2(radius * radius) {}
+    PairWeights both(double r2) const {
+        const double inside = r2 < re2 ? 1.0 : 0.0;  // a select, not a jump
+        const double r = std::sqrt(r2), q = 1.0 / r, a = re * q, b = r * invRe;
+        return {inside * (a + b - 2.0), inside * (a - b) * q * q};
+    }
+    double w(double r2) const {
+        const double inside = r2 < re2 ? 1.0 : 0.0;
+        const double r = std::sqrt(r2);
+        return inside * (re / r + r * invRe - 2.0);
+    }
+};
+inline PairWeights pairWeights(double r2, double re) { return PairKernel(re).both(r2); }
 
 // Clamped equation of state, paper eqs. (9)-(10):
 //   rho = rho0 n / n0,  P = c^2 (rho - rho0) if rho > rho0, else 0.

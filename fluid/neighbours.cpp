@@ -48,32 +48,77 @@ void CellList::adoptSortedOrder() {
 }
 
 namespace {
-// Calls f(first, last) for the runs of cells around c that are contiguous in
-// cell index: along the first axis the 3 cells c-1, c, c+1 follow each other,
-// so a 3^kDim stencil is 3^(kDim-1) runs of sorted particles.
+// Calls f(first, last) for the runs of particles that can pair with particle i
+// (index i, in cell c) from ahead of it in the cell order. Along the first axis
+// the cells c-1, c, c+1 follow each other, so a 3^kDim stencil is 3^(kDim-1)
+// runs; the runs of rows before c's are skipped (their pairs with i are in
+// their own rows), c's own row starts after i.
+// With wanted, a run of cells none of which holds a wanted particle is skipped.
 template <class F>
-void forEachAdjacentRun(const CellList& cl, const IVec& c, F&& f) {
+void forEachRunAhead(const CellList& cl, std::uint32_t i, const IVec& c, const std::uint8_t* wanted, F&& f) {
     IVec lo = (c.array() - 1).max(0).matrix();
     IVec hi = (c.array() + 1).min(cl.grid.cells.array() - 1).matrix();
     const int x0 = lo[0], x1 = hi[0];
     hi[0] = lo[0];
     forEachIndex(lo, hi, [&](IVec q) {
-        q[0] = x0;
-        const std::uint32_t first = cl.cellStart[cl.cellIndex(q)];
+        int order = 0;  // sign of q - c on the most significant axis that differs
+        for (int a = kDim - 1; a >= 1 && order == 0; --a) order = (q[a] > c[a]) - (q[a] < c[a]);
+        if (order < 0) return;
         q[0] = x1;
-        f(first, cl.cellStart[cl.cellIndex(q) + 1]);
+        const std::uint32_t c1 = cl.cellIndex(q);
+        q[0] = x0;
+        const std::uint32_t c0 = cl.cellIndex(q);
+        if (wanted && std::none_of(wanted + c0, wanted + c1 + 1, [](std::uint8_t w) { return w != 0; })) return;
+        f(order == 0 ? i + 1 : cl.cellStart[c0], cl.cellStart[c1 + 1]);
     });
+}
+
+// Blocks of about equal pair counts, at least kRowsPerBlock rows on average:
+// enough blocks to share among threads, few enough that the pairs reaching
+// past a block's end (its halo, summed separately) stay a small part.
+constexpr std::size_t kRowsPerBlock = 512, kMaxBlocks = 64;
+
+void cutBlocks(PairList& out) {
+    const std::size_t n = out.rows();
+    const std::size_t nb = std::clamp<std::size_t>(n / kRowsPerBlock, 1, kMaxBlocks);
+    const std::uint64_t total = out.offset[n];
+    out.blockStart.resize(nb + 1);
+    out.reach.resize(nb);
+    out.blockStart[0] = 0;
+    out.blockStart[nb] = static_cast<std::uint32_t>(n);
+    for (std::size_t b = 1; b < nb; ++b) {
+        const auto target = static_cast<std::uint32_t>(total * b / nb);
+        const auto it = std::lower_bound(out.offset.begin(), out.offset.end() - 1, target);
+        out.blockStart[b] = std::max(out.blockStart[b - 1], static_cast<std::uint32_t>(it - out.offset.begin()));
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t b = 0; b < nb; ++b) {
+        std::uint32_t r = out.blockStart[b + 1];
+        for (std::uint32_t s = out.offset[out.blockStart[b]]; s < out.offset[out.blockStart[b + 1]]; ++s)
+            r = std::max(r, out.index[s] + 1);
+        out.reach[b] = r;
+    }
 }
 }  // namespace
 
-void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
-                     const std::vector<std::uint8_t>& needs, double radius, NeighbourList& out) {
+void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
+                double radius, PairList& out) {
     const std::size_t n = pos.size();
     const double r2 = radius * radius;
     out.offset.assign(n + 1, 0);
     const int nThreads = threadCount();
+    // Cells holding a particle that needs pairs: a row that needs none (a dummy,
+    // a dry wall) searches only those, and in most of the boundary there are none.
+    const std::size_t nCells = cells.cellStart.size() - 1;
+    auto& wanted = out.wantedCells;
+    wanted.resize(nCells);
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < nCells; ++c)
+        wanted[c] = std::any_of(needs.begin() + cells.cellStart[c], needs.begin() + cells.cellStart[c + 1],
+                                [](std::uint8_t x) { return x != 0; });
     // Each thread fills its own contiguous block of rows, then the blocks are
-    // concatenated in thread order: one search pass, deterministic output.
+    // concatenated in thread order: one search pass, the same list at any
+    // thread count.
     auto& local = out.scratch;
     local.resize(static_cast<std::size_t>(nThreads));
     // Thread 0 writes its rows into the old list's storage, which then becomes
@@ -88,22 +133,22 @@ void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
         const std::size_t begin = std::min(n, chunk * t), end = std::min(n, begin + chunk);
         for (std::size_t i = begin; i < end; ++i) {
             const std::size_t before = used;
-            if (needs[i]) {
-                const Vec pi = pos[i];
-                forEachAdjacentRun(cells, cells.cellCoord(pi), [&](std::uint32_t first, std::uint32_t last) {
-                    // Room for every candidate, then a branch-free append: a hit
-                    // rate near 1/3 would mispredict a branch half the time.
-                    // Grown by a quarter: doubling would leave up to half of a
-                    // buffer as large as the list unused (memory per particle).
-                    if (buf.size() < used + (last - first)) buf.resize((used + (last - first)) * 5 / 4 + 64);
-                    std::uint32_t* dst = buf.data();
-                    for (std::uint32_t s = first; s < last; ++s) {
-                        const std::uint32_t j = cells.sorted[s];
-                        dst[used] = j;
-                        used += static_cast<std::size_t>((j != i) & ((pos[j] - pi).squaredNorm() < r2));
-                    }
-                });
-            }
+            const Vec pi = pos[i];
+            const auto ui = static_cast<std::uint32_t>(i);
+            const bool needI = needs[i] != 0;
+            forEachRunAhead(cells, ui, cells.cellCoord(pi), needI ? nullptr : wanted.data(), [&](std::uint32_t first, std::uint32_t last) {
+                if (last <= first) return;
+                // Room for every candidate, then a branch-free append: a hit
+                // rate near 1/3 would mispredict a branch half the time.
+                // Grown by a quarter: doubling would leave up to half of a
+                // buffer as large as the list unused (memory per particle).
+                if (buf.size() < used + (last - first)) buf.resize((used + (last - first)) * 5 / 4 + 64);
+                std::uint32_t* dst = buf.data();
+                for (std::uint32_t j = first; j < last; ++j) {
+                    dst[used] = j;
+                    used += static_cast<std::size_t>((needI | (needs[j] != 0)) & ((pos[j] - pi).squaredNorm() < r2));
+                }
+            });
             out.offset[i + 1] = static_cast<std::uint32_t>(used - before);
         }
 #pragma omp barrier
@@ -118,6 +163,7 @@ void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
                       local[0].begin() + static_cast<std::ptrdiff_t>(out.offset[begin]));
     }
     std::swap(out.index, local[0]);
+    cutBlocks(out);
 }
 
 }  // namespace emps

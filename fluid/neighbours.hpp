@@ -1,5 +1,5 @@
 #pragma once
-// Cell-linked list and a compressed-row neighbour list built from it.
+// Cell-linked list and a half-pair list built from it.
 #include <cstdint>
 #include <vector>
 
@@ -27,19 +27,29 @@ struct CellList {
     IVec cellCoord(const Vec& p) const;
 };
 
-// Compressed rows: the neighbours of row i are index[offset[i] .. offset[i+1]).
-struct NeighbourList {
+// Every pair {i, j} closer than the search radius once, in the row of the
+// lower index i (so index[offset[i] .. offset[i+1]) are all > i), kept when
+// either particle needs it. Each pair term is then computed once and added
+// to both particles (pair_sums.hpp).
+// The rows are cut into blocks by the list alone (never by the thread count):
+// block b holds rows blockStart[b] .. blockStart[b+1], and its pairs reach
+// particles up to reach[b] - 1. Summing block by block in a fixed order makes
+// the results bit-identical at any thread count.
+struct PairList {
     std::vector<std::uint32_t> offset;
     std::vector<std::uint32_t> index;
+    std::vector<std::uint32_t> blockStart;
+    std::vector<std::uint32_t> reach;
     std::size_t rows() const { return offset.empty() ? 0 : offset.size() - 1; }
+    std::size_t blocks() const { return reach.size(); }
     std::vector<std::vector<std::uint32_t>> scratch;  // one buffer per thread, kept warm
+    std::vector<std::uint8_t> wantedCells;
 };
 
-// For every particle with needs[i] != 0, lists all particles j != i with
-// |r_j - r_i| < radius; the order within a row is deterministic (cell order).
-// Fastest when the particles are sorted by cell (sorted is then the identity
-// and every candidate run is contiguous in memory).
-void buildNeighbours(const CellList& cells, const std::vector<Vec>& pos,
-                     const std::vector<std::uint8_t>& needs, double radius, NeighbourList& out);
+// Needs the particles sorted by cell (cells.sorted the identity, as after
+// adoptSortedOrder): the partners of i are then the particles after i in its
+// own cell and in the cells after it, and the search looks only there.
+void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
+                double radius, PairList& out);
 
 }  // namespace emps

@@ -1,58 +1,72 @@
 #pragma once
-// The MPS particle-interaction operators at particle i over its neighbour row
-// (paper eqs. 3, 4, 8). Rows may hold pairs beyond r_e: the weights cut them.
-// Fields come as restrict pointers so that the stores into gradFactor do not
-// force the compiler to reload every field's address on each pair.
+// The MPS particle-interaction operators (paper eqs. 3, 4, 8) for every
+// particle at once, over the half-pair list: each pair's weight is computed
+// once and its term added to both particles (the density term is symmetric,
+// the gradient and Laplacian terms antisymmetric). The list may hold pairs
+// beyond r_e: the weights cut them.
 #include <cmath>
 #include <vector>
 
 #include "fluid/kernels.hpp"
-#include "fluid/neighbours.hpp"
+#include "fluid/pair_sums.hpp"
 
 namespace emps {
 
-// n_i = sum_j w(|r_j - r_i|). Also stores, for each pair s of the row,
+// The operators' last argument, finish(i, value), runs once per particle with
+// its value, inside the operator's parallel region (pair_sums.hpp).
+struct NoFinish {
+    template <class T>
+    void operator()(std::uint32_t, const T&) const {}
+};
+
+// n_i = sum_j w(|r_j - r_i|). Also stores, for each pair s,
 // gradFactor[s] = w_grad(|r_ij|) / |r_ij|^2 (0 beyond r_e), which the pressure
 // gradient at the same positions reuses instead of a second square root.
-inline double numberDensityAt(std::size_t i, const Vec* __restrict pos, const NeighbourList& nl, double re,
-                              double* __restrict gradFactor) {
-    const Vec pi = pos[i];
-    const std::uint32_t* __restrict idx = nl.index.data();
-    double n = 0.0;
-    for (std::uint32_t s = nl.offset[i], e = nl.offset[i + 1]; s < e; ++s) {
-        const PairWeights pw = pairWeights((pos[idx[s]] - pi).squaredNorm(), re);
-        n += pw.w;
-        gradFactor[s] = pw.gradOverR2;
-    }
-    return n;
+template <class G = NoFinish>
+void numberDensities(const PairList& pl, const Vec* __restrict pos, double re, std::vector<double>& n,
+                     std::vector<double>& gradFactor, PairSums<double>& sums, G finish = {}) {
+    gradFactor.resize(pl.index.size());
+    double* __restrict gf = gradFactor.data();
+    const PairKernel k(re);
+    sums.run(pl, n, 0.0, [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, double& ni, double& nj) {
+        const PairWeights pw = k.both((pos[j] - pos[i]).squaredNorm());
+        ni += pw.w;
+        nj += pw.w;
+        gf[s] = pw.gradOverR2;
+    }, finish);
 }
 
 // <grad P>_i = dim / n0_grad sum_j (P_j + P_i) (r_j - r_i) / |r_j - r_i|^2 w_grad(|r_j - r_i|),
-// with gradFactor from numberDensityAt at the same positions.
-inline Vec pressureGradientAt(std::size_t i, const Vec* __restrict pos, const double* __restrict P,
-                              const NeighbourList& nl, const double* __restrict gradFactor, const Reference& ref) {
-    const Vec pi = pos[i];
-    const double Pi = P[i];
-    const std::uint32_t* __restrict idx = nl.index.data();
-    Vec g = Vec::Zero();
-    for (std::uint32_t s = nl.offset[i], e = nl.offset[i + 1]; s < e; ++s) {
-        const std::uint32_t j = idx[s];
-        g += ((P[j] + Pi) * gradFactor[s]) * (pos[j] - pi);
-    }
-    return (kDim / ref.n0Grad) * g;
+// with gradFactor from numberDensities at the same positions, summed over the
+// pairs with at least one active particle (the others' totals are not used).
+template <class G = NoFinish>
+void pressureGradients(const PairList& pl, const Vec* __restrict pos, const double* __restrict P,
+                       const double* __restrict gradFactor, const std::uint8_t* __restrict active,
+                       const Reference& ref, std::vector<Vec>& grad, PairSums<Vec>& sums, G finish = {}) {
+    const double c = kDim / ref.n0Grad;
+    sums.run(pl, grad, Vec::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, Vec& gi, Vec& gj) {
+        if (!(active[i] | active[j])) return;
+        const Vec t = (c * (P[j] + P[i]) * gradFactor[s]) * (pos[j] - pos[i]);
+        gi += t;
+        gj -= t;
+    }, finish);
 }
 
-// <lap u>_i = 2 dim / (lambda0 n0) sum_j (u_j - u_i) w(|r_j - r_i|)
-inline Vec laplacianAt(std::size_t i, const Vec* __restrict pos, const Vec* __restrict u, const NeighbourList& nl,
-                       const Reference& ref, double re) {
-    const Vec pi = pos[i], ui = u[i];
-    const std::uint32_t* __restrict idx = nl.index.data();
-    Vec lap = Vec::Zero();
-    for (std::uint32_t s = nl.offset[i], e = nl.offset[i + 1]; s < e; ++s) {
-        const std::uint32_t j = idx[s];
-        lap += (u[j] - ui) * pairWeights((pos[j] - pi).squaredNorm(), re).w;
-    }
-    return (2.0 * kDim / (ref.lambda0 * ref.n0)) * lap;
+// <lap u>_i = 2 dim / (lambda0 n0) sum_j (u_j - u_i) w(|r_j - r_i|), over the
+// pairs with at least one active particle.
+template <class G = NoFinish>
+void laplacians(const PairList& pl, const Vec* __restrict pos, const Vec* __restrict u,
+                const std::uint8_t* __restrict active, const Reference& ref, double re, std::vector<Vec>& lap,
+                PairSums<Vec>& sums, G finish = {}) {
+    const double c = 2.0 * kDim / (ref.lambda0 * ref.n0);
+    const PairKernel k(re);
+    sums.run(pl, lap, Vec::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& li, Vec& lj) {
+        if (!(active[i] | active[j])) return;
+        const double w = k.w((pos[j] - pos[i]).squaredNorm());
+        const Vec t = (c * w) * (u[j] - u[i]);
+        li += t;
+        lj -= t;
+    }, finish);
 }
 
 }  // namespace emps

@@ -29,18 +29,24 @@ Solver::Solver(const FluidParams& params, Particles particles, const Box& domain
 
 void Solver::buildLists() {
     const std::size_t n = p_.size();
-    // Sorted by cell every step: each particle's candidates are then a few
-    // contiguous runs of memory (cache locality), and the sort costs a copy.
+    // Sorted by cell at every search: each particle's partners are then a few
+    // contiguous runs of memory ahead of it (cache locality; a half-pair search).
     cells_.build(grid_, p_.pos);
     p_.permute(cells_.sorted);
+    if (force_.size() == n) {  // a search after the prediction: the viscous part is summed already
+        forceOrder_.resize(n);
+        for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = force_[cells_.sorted[k]];
+        force_.swap(forceOrder_);
+    }
     cells_.adoptSortedOrder();
     // Wall and block particles with no moving fluid in the adjacent cells are
-    // out of reach of every fluid particle this step: they get no row.
+    // out of reach of every fluid particle this step: they get no pairs.
     const std::size_t nCells = cells_.cellStart.size() - 1;
     wet_.assign(nCells, 0);
     for (std::size_t i = 0; i < n; ++i)
         if (moves(p_.kind[i])) wet_[cells_.cellOf[i]] = 1;
     needs_.resize(n);
+    fluid_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         const Kind k = p_.kind[i];
@@ -52,22 +58,32 @@ void Solver::buildLists() {
             if (!need) p_.pressure[i] = p_.numberDensity[i] = 0.0;
         }
         needs_[i] = need ? 1 : 0;
+        fluid_[i] = integrates(k) ? 1 : 0;
     }
-    buildNeighbours(cells_, p_.pos, needs_, grid_.cell, nl_);
+    buildPairs(cells_, p_.pos, needs_, grid_.cell, pl_);
     ++rebuilds_;
 }
 
-// Step 1a: a_i = nu <lap u>_i + g.
+// Step 1a: a_i = nu <lap u>_i + g. With boundary forces, each non-fluid
+// particle j takes the reaction of its fluid pairs' viscous terms,
+// m nu <lap u>_j summed over those pairs (m = rho0 d^dim).
 void Solver::viscosityAndGravity() {
     const std::size_t n = p_.size();
     acc_.resize(n);
-    const bool viscous = prm_.viscosity > 0.0;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!integrates(p_.kind[i])) continue;
-        acc_[i] = prm_.gravity;
-        if (viscous) acc_[i] += prm_.viscosity * laplacianAt(i, p_.pos.data(), p_.vel.data(), nl_, ref_, re_);
+    const double nu = prm_.viscosity;
+    if (prm_.boundaryForces) force_.assign(n, Vec::Zero());
+    if (!(nu > 0.0)) {
+        for (std::size_t i = 0; i < n; ++i) acc_[i] = prm_.gravity;
+        return;
     }
+    const double mass = prm_.density * std::pow(prm_.spacing, kDim);
+    laplacians(pl_, p_.pos.data(), p_.vel.data(), fluid_.data(), ref_, re_, pairSum_, vecSums_,
+               [&](std::uint32_t i, const Vec& lap) {
+                   if (fluid_[i])
+                       acc_[i] = prm_.gravity + nu * lap;
+                   else if (prm_.boundaryForces)
+                       force_[i] = mass * nu * lap;
+               });
 }
 
 // Step 1b: u* = u^n + dt a, r* = r^n + dt u*. Returns the largest |dt u*|.
@@ -87,94 +103,43 @@ double Solver::predict() {
     return maxMove;
 }
 
-// Step 2: number density and pressure at r* (paper eqs. 8-10).
+// Step 2: number density and pressure at r* (paper eqs. 8-10), for the
+// particles that need them (the others keep 0).
 void Solver::densityAndPressure() {
-    const std::size_t n = p_.size();
-    gradFactor_.resize(nl_.index.size());
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!needs_[i]) continue;
-        const double ni = numberDensityAt(i, p_.pos.data(), nl_, re_, gradFactor_.data());
+    numberDensities(pl_, p_.pos.data(), re_, density_, gradFactor_, scalarSums_, [&](std::uint32_t i, double ni) {
+        if (!needs_[i]) return;
         p_.numberDensity[i] = ni;
         p_.pressure[i] = eosPressure(ni, ref_.n0, prm_.soundSpeed, prm_.density);
-    }
+    });
 }
 
 // Step 3: u^{n+1} = u* - dt/rho0 <grad P>_i,  r^{n+1} = r* + dt (u^{n+1} - u*).
-// Every gradient is taken at r* before any particle moves: the correction is
-// applied in a second pass (in place it would race with the neighbours' reads).
+// Every gradient is taken at r* before any particle moves. With boundary
+// forces, each non-fluid particle j takes the reaction of its fluid pairs'
+// pressure terms, -d^dim <grad P>_j summed over those pairs.
 void Solver::pressureGradientAndCorrect() {
-    const std::size_t n = p_.size();
-    const double dt = prm_.dt, rho0 = prm_.density;
-#pragma omp parallel
-    {
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-            if (integrates(p_.kind[i])) acc_[i] = -dt / rho0 * pressureGradientAt(i, p_.pos.data(), p_.pressure.data(), nl_, gradFactor_.data(), ref_);
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-            if (integrates(p_.kind[i])) {
-                p_.vel[i] += acc_[i];
-                p_.pos[i] += dt * acc_[i];
-            }
-    }
-}
-
-// Reaction of the fluid's pair forces on each non-fluid particle j, the exact
-// opposite of the pair terms each fluid particle i feels from j (m = rho0 d^dim):
-//   viscous, at r^n:  F_j += m nu 2 dim/(lambda0 n0) (u_i - u_j) w(|r_ij|)
-//   pressure, at r*:  F_j += m/rho0 dim/n0_grad (P_i + P_j) (r_j - r_i)/|r_ij|^2 w_grad(|r_ij|)
-// Scattered from the fluid rows into one buffer per thread, summed in thread
-// order: every pair the fluid felt is counted (Dummy included), deterministically.
-void Solver::forcesOnBoundary(bool viscousPart) {
-    const std::size_t n = p_.size();
-    if (viscousPart) force_.assign(n, Vec::Zero());
-    if (viscousPart && !(prm_.viscosity > 0.0)) return;
-    const double vol = std::pow(prm_.spacing, kDim);
-    const double cP = vol * kDim / ref_.n0Grad;
-    const double cV = prm_.density * vol * prm_.viscosity * 2.0 * kDim / (ref_.lambda0 * ref_.n0);
-    const int nThreads = threadCount();
-    forceScratch_.resize(static_cast<std::size_t>(nThreads));
-#pragma omp parallel num_threads(nThreads)
-    {
-        const int t = threadIndex();
-        auto& buf = forceScratch_[static_cast<std::size_t>(t)];
-        buf.assign(n, Vec::Zero());
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!integrates(p_.kind[i])) continue;
-            const Vec pi = p_.pos[i], ui = p_.vel[i];
-            const double Pi = p_.pressure[i];
-            for (std::uint32_t s = nl_.offset[i]; s < nl_.offset[i + 1]; ++s) {
-                const std::uint32_t j = nl_.index[s];
-                if (integrates(p_.kind[j])) continue;
-                const Vec rji = p_.pos[j] - pi;
-                if (viscousPart)
-                    buf[j] += cV * (ui - p_.vel[j]) * weight(rji.norm(), re_);
-                else
-                    buf[j] += cP * (Pi + p_.pressure[j]) * gradFactor_[s] * rji;
-            }
-        }
-    }
-    for (const auto& buf : forceScratch_)
-#pragma omp parallel for schedule(static)
-        for (std::size_t j = 0; j < n; ++j) force_[j] += buf[j];
+    const double dt = prm_.dt, rho0 = prm_.density, vol = std::pow(prm_.spacing, kDim);
+    pressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(), ref_, pairSum_,
+                      vecSums_, [&](std::uint32_t i, const Vec& grad) {
+                          if (fluid_[i]) {
+                              const Vec du = -dt / rho0 * grad;
+                              p_.vel[i] += du;
+                              p_.pos[i] += dt * du;
+                          } else if (prm_.boundaryForces) {
+                              force_[i] -= vol * grad;
+                          }
+                      });
 }
 
 void Solver::step() {
+    force_.clear();  // filled again below when asked; a search after the prediction reorders only this step's
     buildLists();
     viscosityAndGravity();
-    if (prm_.boundaryForces) forcesOnBoundary(true);
     const double maxMove = predict();
     lastMaxMove_ = maxMove;
     // Relative displacement of a pair is at most 2 maxMove; past the skin, search again at r*.
-    if (2.0 * maxMove > prm_.skin * re_) {
-        cells_.build(grid_, p_.pos);  // no permutation here: u* and a are indexed as now
-        buildNeighbours(cells_, p_.pos, needs_, grid_.cell, nl_);
-        ++rebuilds_;
-    }
+    if (2.0 * maxMove > prm_.skin * re_) buildLists();
     densityAndPressure();
-    if (prm_.boundaryForces) forcesOnBoundary(false);
     pressureGradientAndCorrect();
     if (prm_.aids.collision) collide();
     if (prm_.aids.shifting) shift();
@@ -206,19 +171,22 @@ std::optional<Fault> Solver::check() const {
 
 // A fluid particle within one spacing of a dummy particle has gone through the
 // wall rows in front of it (in open space the nearest dummy is ~3 d away). The
-// rows of the last step hold every such pair (radius 2.3 d), so this costs one
+// pairs of the last step hold every such pair (radius 2.3 d), so this costs one
 // pass over the pairs; check() makes it every kWallCheckEvery steps.
 std::optional<Fault> Solver::wallPenetration() const {
-    if (steps_ % kWallCheckEvery != 0 || nl_.rows() != p_.size()) return std::nullopt;
+    if (steps_ % kWallCheckEvery != 0 || pl_.rows() != p_.size()) return std::nullopt;
     const std::size_t n = p_.size();
     const double lim2 = prm_.spacing * prm_.spacing;
     std::size_t bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad)
     for (std::size_t i = 0; i < n; ++i) {
-        if (p_.kind[i] != Kind::Fluid) continue;
-        for (std::uint32_t s = nl_.offset[i]; s < nl_.offset[i + 1]; ++s) {
-            const std::uint32_t j = nl_.index[s];
-            if (p_.kind[j] == Kind::Dummy && (p_.pos[j] - p_.pos[i]).squaredNorm() < lim2) bad = std::min(bad, i);
+        const Kind ki = p_.kind[i];
+        if (ki != Kind::Fluid && ki != Kind::Dummy) continue;
+        for (std::uint32_t s = pl_.offset[i]; s < pl_.offset[i + 1]; ++s) {
+            const std::uint32_t j = pl_.index[s];
+            const Kind kj = p_.kind[j];
+            const bool crossed = (ki == Kind::Fluid && kj == Kind::Dummy) || (ki == Kind::Dummy && kj == Kind::Fluid);
+            if (crossed && (p_.pos[j] - p_.pos[i]).squaredNorm() < lim2) bad = std::min<std::size_t>(bad, ki == Kind::Fluid ? i : j);
         }
     }
     if (bad == n) return std::nullopt;

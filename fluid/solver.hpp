@@ -6,6 +6,7 @@
 
 #include "fluid/kernels.hpp"
 #include "fluid/neighbours.hpp"
+#include "fluid/pair_sums.hpp"
 #include "fluid/particles.hpp"
 
 namespace emps {
@@ -77,8 +78,6 @@ public:
     // Force (N per unit width in 2D) exerted by the fluid on each non-fluid
     // particle during the last step; filled only with params.boundaryForces.
     const std::vector<Vec>& boundaryForce() const { return force_; }
-    // Neighbours of the last step (built at r^n, radius r_e (1 + skin)).
-    const NeighbourList& neighbours() const { return nl_; }
     long neighbourRebuilds() const { return rebuilds_; }
 
 private:
@@ -87,7 +86,6 @@ private:
     double predict();
     void densityAndPressure();
     void pressureGradientAndCorrect();
-    void forcesOnBoundary(bool viscousPart);
     std::optional<Fault> wallPenetration() const;
     static constexpr long kWallCheckEvery = 10;
     void collide();  // fluid/stability.cpp
@@ -105,14 +103,22 @@ private:
     static constexpr double kMaxMoveFraction = 0.5;
     Grid grid_;
     CellList cells_;
-    NeighbourList nl_;
+    PairList pl_;  // built at r^n (or at r* after a search past the skin), radius r_e (1 + skin)
     std::vector<std::uint8_t> needs_;
+    std::vector<std::uint8_t> fluid_;  // 1 for the particles that the scheme integrates
     std::vector<std::uint8_t> wet_;
+    std::vector<double> density_;
     std::vector<double> gradFactor_;
     std::vector<Vec> acc_;
-    std::vector<Vec> delta_;  // stability aids' velocity or position changes
+    std::vector<Vec> pairSum_;  // per-particle sums of the pair terms of the current operator
+    std::vector<Vec> delta_;    // stability aids' velocity or position changes
     std::vector<Vec> force_;
-    std::vector<std::vector<Vec>> forceScratch_;
+    std::vector<Vec> forceOrder_;
+    PairSums<double> scalarSums_;
+    PairSums<Vec> vecSums_;
+    using ShiftSums = Eigen::Matrix<double, kDim + 2, 1>;
+    std::vector<ShiftSums> shiftTotals_;
+    PairSums<ShiftSums> shiftSums_;
 };
 
 }  // namespace emps

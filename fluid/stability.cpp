@@ -1,7 +1,7 @@
 // Stability aids beyond the paper's scheme, each a switch in the case file
 // (FluidParams::aids) and measured against the plain scheme in docs/stability.md.
-// Both run after the correction step on the step's neighbour rows (built at
-// r^n with the skin: pairs closer than d now were well inside them).
+// Both run after the correction step on the step's pairs (built at r^n with
+// the skin: pairs closer than d now were well inside them).
 #include <cmath>
 
 #include "fluid/solver.hpp"
@@ -23,26 +23,23 @@ void Solver::collide() {
     const std::size_t n = p_.size();
     const double lim = prm_.aids.collisionDistance * prm_.spacing, lim2 = lim * lim;
     const double e = prm_.aids.collisionRestitution, dt = prm_.dt;
-    delta_.assign(n, Vec::Zero());
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!isFluid(p_.kind[i])) continue;
-        const Vec pi = p_.pos[i], ui = p_.vel[i];
-        Vec du = Vec::Zero();
-        for (std::uint32_t s = nl_.offset[i]; s < nl_.offset[i + 1]; ++s) {
-            const std::uint32_t j = nl_.index[s];
-            if (p_.kind[j] == Kind::Inflow) continue;
-            const Vec r = p_.pos[j] - pi;
-            const double r2 = r.squaredNorm();
-            if (r2 >= lim2 || r2 == 0.0) continue;
-            const double dist = std::sqrt(r2);
-            const double approach = (ui - p_.vel[j]).dot(r) / dist;  // > 0: closing in
-            if (approach <= 0.0) continue;
-            const double share = isFluid(p_.kind[j]) ? 0.5 : 1.0;
-            du -= share * (1.0 + e) * approach * r / dist;
-        }
-        delta_[i] = du;
-    }
+    const Vec* __restrict pos = p_.pos.data();
+    const Vec* __restrict vel = p_.vel.data();
+    const Kind* __restrict kind = p_.kind.data();
+    vecSums_.run(pl_, delta_, Vec::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& di, Vec& dj) {
+        const Kind ki = kind[i], kj = kind[j];
+        if (!(isFluid(ki) || isFluid(kj)) || ki == Kind::Inflow || kj == Kind::Inflow) return;
+        const Vec r = pos[j] - pos[i];
+        const double r2 = r.squaredNorm();
+        if (r2 >= lim2 || r2 == 0.0) return;
+        const double dist = std::sqrt(r2);
+        const double approach = (vel[i] - vel[j]).dot(r) / dist;  // > 0: closing in
+        if (approach <= 0.0) return;
+        const Vec impulse = ((1.0 + e) * approach / dist) * r;
+        const bool both = isFluid(ki) && isFluid(kj);
+        di -= (both ? 0.5 : 1.0) * impulse;  // a boundary particle's share is dropped below
+        dj += (both ? 0.5 : 1.0) * impulse;
+    });
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         if (isFluid(p_.kind[i])) {
@@ -52,8 +49,9 @@ void Solver::collide() {
 }
 
 // Shifting after Xu et al. (2009): delta r_i = C U_max dt sum_j (rbar_i / r_ij)^2 (r_i - r_j) / r_ij
-// over the pairs within r_e, rbar_i the mean pair distance of the row. It
-// pushes particles from crowded towards sparse regions and so dissolves the
+// over the pairs within r_e, rbar_i the mean pair distance of particle i's
+// pairs; rbar_i^2 comes out of the sum, so one pass over the pairs gives both.
+// It pushes particles from crowded towards sparse regions and so dissolves the
 // clusters and voids that precede a blow-up. Particles at the free surface
 // (n_i < threshold n0, from this step's density) are left where they are: there
 // the imbalance is the surface itself.
@@ -65,30 +63,29 @@ void Solver::shift() {
         if (isFluid(p_.kind[i])) umax = std::max(umax, p_.vel[i].norm());
     const double scale = prm_.aids.shiftingCoefficient * umax * prm_.dt;
     const double re2 = re_ * re_, nSurface = prm_.aids.surfaceThreshold * ref_.n0;
-    delta_.assign(n, Vec::Zero());
+    // Per particle: sum of pair distances, number of pairs, sum of (r_i - r_j) / r_ij^3.
+    using Sums = ShiftSums;
+    const Vec* __restrict pos = p_.pos.data();
+    const std::uint8_t* __restrict fluid = fluid_.data();
+    shiftSums_.run(pl_, shiftTotals_, Sums::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t, Sums& si, Sums& sj) {
+        if (!(fluid[i] | fluid[j])) return;
+        const Vec r = pos[i] - pos[j];
+        const double r2 = r.squaredNorm();
+        if (!(r2 < re2 && r2 > 0.0)) return;
+        const double dist = std::sqrt(r2);
+        const Vec push = r / (r2 * dist);
+        si[0] += dist, sj[0] += dist;
+        si[1] += 1.0, sj[1] += 1.0;
+        si.template tail<kDim>() += push;
+        sj.template tail<kDim>() -= push;
+    });
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-        if (!isFluid(p_.kind[i]) || p_.numberDensity[i] < nSurface) continue;
-        const Vec pi = p_.pos[i];
-        double sumR = 0.0;
-        int m = 0;
-        for (std::uint32_t s = nl_.offset[i]; s < nl_.offset[i + 1]; ++s) {
-            const double r2 = (p_.pos[nl_.index[s]] - pi).squaredNorm();
-            if (r2 < re2 && r2 > 0.0) sumR += std::sqrt(r2), ++m;
-        }
-        if (m == 0) continue;
-        const double rbar2 = (sumR / m) * (sumR / m);
-        Vec d = Vec::Zero();
-        for (std::uint32_t s = nl_.offset[i]; s < nl_.offset[i + 1]; ++s) {
-            const Vec r = pi - p_.pos[nl_.index[s]];
-            const double r2 = r.squaredNorm();
-            if (r2 < re2 && r2 > 0.0) d += (rbar2 / r2) * r / std::sqrt(r2);
-        }
-        delta_[i] = scale * d;
+        const Sums& t = shiftTotals_[i];
+        if (!isFluid(p_.kind[i]) || p_.numberDensity[i] < nSurface || t[1] == 0.0) continue;
+        const double rbar = t[0] / t[1];
+        p_.pos[i] += (scale * rbar * rbar) * t.template tail<kDim>();
     }
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-        if (isFluid(p_.kind[i])) p_.pos[i] += delta_[i];
 }
 
 }  // namespace emps

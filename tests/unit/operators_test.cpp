@@ -10,7 +10,8 @@ namespace {
 struct Lattice {
     std::vector<Vec> pos;
     std::size_t centre = 0;
-    NeighbourList nl;
+    PairList pl;
+    std::vector<std::uint8_t> all;  // every particle active
 };
 
 // A (2m+1)^2 lattice of spacing d around the origin; rows for every particle.
@@ -21,15 +22,20 @@ Lattice makeLattice(double d, double re, int m) {
             Vec p = Vec::Zero();
             p[0] = i * d;
             p[kUp] = k * d;
-            if (i == 0 && k == 0) L.centre = L.pos.size();
             L.pos.push_back(p);
         }
     Box b{Vec::Constant(-(m + 1) * d), Vec::Constant((m + 1) * d)};
     CellList cl;
     Grid g{b.lo, re, IVec::Constant(static_cast<int>(std::ceil((b.hi[0] - b.lo[0]) / re)) + 1)};
     cl.build(g, L.pos);
-    std::vector<std::uint8_t> needs(L.pos.size(), 1);
-    buildNeighbours(cl, L.pos, needs, re, L.nl);
+    std::vector<Vec> sorted;  // the pair search wants the particles in cell order
+    for (std::uint32_t k : cl.sorted) sorted.push_back(L.pos[k]);
+    L.pos = sorted;
+    cl.adoptSortedOrder();
+    for (std::size_t k = 0; k < L.pos.size(); ++k)
+        if (L.pos[k].norm() < 1e-3 * d) L.centre = k;
+    L.all.assign(L.pos.size(), 1);
+    buildPairs(cl, L.pos, L.all, re, L.pl);
     return L;
 }
 }  // namespace
@@ -46,9 +52,13 @@ TEST(Operators, GradientOfLinearPressureIsExact) {
     a[kUp] = -9810.0;
     std::vector<double> P(L.pos.size());
     for (std::size_t i = 0; i < P.size(); ++i) P[i] = 5000.0 + a.dot(L.pos[i]);
-    std::vector<double> factor(L.nl.index.size());
-    numberDensityAt(L.centre, L.pos.data(), L.nl, re, factor.data());
-    const Vec g = pressureGradientAt(L.centre, L.pos.data(), P.data(), L.nl, factor.data(), ref);
+    std::vector<double> n, factor;
+    PairSums<double> ns;
+    numberDensities(L.pl, L.pos.data(), re, n, factor, ns);
+    std::vector<Vec> grad;
+    PairSums<Vec> gs;
+    pressureGradients(L.pl, L.pos.data(), P.data(), factor.data(), L.all.data(), ref, grad, gs);
+    const Vec g = grad[L.centre];
     EXPECT_NEAR((g - a).norm() / a.norm(), 0.0, 1e-9);
 }
 
@@ -63,7 +73,10 @@ TEST(Operators, LaplacianOfQuadraticVelocityIsExact) {
         u[i][0] = x * x + 3 * z;
         u[i][kUp] = 2 * z * z - x * z;
     }
-    const Vec lap = laplacianAt(L.centre, L.pos.data(), u.data(), L.nl, ref, re);
+    std::vector<Vec> laps;
+    PairSums<Vec> sums;
+    laplacians(L.pl, L.pos.data(), u.data(), L.all.data(), ref, re, laps, sums);
+    const Vec lap = laps[L.centre];
     EXPECT_NEAR(lap[0], 2.0, 1e-6);
     EXPECT_NEAR(lap[kUp], 4.0, 1e-6);
 }
@@ -72,6 +85,8 @@ TEST(Operators, NumberDensityOfFullLatticeIsReference) {
     const double d = 0.005, re = 2.1 * d;
     Lattice L = makeLattice(d, re, 4);
     const Reference ref = referenceValues(d, re);
-    std::vector<double> factor(L.nl.index.size());
-    EXPECT_NEAR(numberDensityAt(L.centre, L.pos.data(), L.nl, re, factor.data()), ref.n0, 1e-12 * ref.n0);
+    std::vector<double> n, factor;
+    PairSums<double> sums;
+    numberDensities(L.pl, L.pos.data(), re, n, factor, sums);
+    EXPECT_NEAR(n[L.centre], ref.n0, 1e-12 * ref.n0);
 }

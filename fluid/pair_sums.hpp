@@ -1,0 +1,67 @@
+#pragma once
+// Sums of pair terms over a half-pair list into per-particle totals: each
+// pair's term is computed once and added to both of its particles.
+#include <algorithm>
+#include <vector>
+
+#include "fluid/neighbours.hpp"
+
+namespace emps {
+
+// Block b adds to the totals of its own rows directly and keeps what its pairs
+// give to particles past its end in its halo; the halos are added afterwards,
+// block by block in ascending order. Every total is so summed in an order
+// fixed by the list: the same bits at any thread count.
+template <class T>
+class PairSums {
+public:
+    // pair(i, j, s, toI, toJ) adds pair s's terms to toI and toJ; then
+    // finish(i, total) is called once per particle with its total (in the
+    // same parallel region: no pass of its own; nothing reads the particles then).
+    template <class F, class G>
+    void run(const PairList& pl, std::vector<T>& out, const T zero, F pair, G finish) {
+        const std::size_t nb = pl.blocks();
+        out.resize(pl.rows());
+        halo_.resize(nb);
+        const std::uint32_t* __restrict idx = pl.index.data();
+#pragma omp parallel
+        {
+#pragma omp for schedule(static)
+            for (std::size_t b = 0; b < nb; ++b) {
+                const std::uint32_t lo = pl.blockStart[b], hi = pl.blockStart[b + 1];
+                auto& h = halo_[b];
+                h.assign(pl.reach[b] - hi, zero);
+                std::fill(out.begin() + lo, out.begin() + hi, zero);
+                T* own = out.data();
+                for (std::uint32_t i = lo; i < hi; ++i) {
+                    T ti = zero;
+                    for (std::uint32_t s = pl.offset[i], e = pl.offset[i + 1]; s < e; ++s) {
+                        const std::uint32_t j = idx[s];
+                        pair(i, j, s, ti, j < hi ? own[j] : h[j - hi]);
+                    }
+                    own[i] += ti;
+                }
+            }
+#pragma omp for schedule(static)
+            for (std::size_t c = 0; c < nb; ++c) {
+                const std::uint32_t lo = pl.blockStart[c], hi = pl.blockStart[c + 1];
+                for (std::size_t b = 0; b < c; ++b) {
+                    const std::uint32_t end = pl.blockStart[b + 1];
+                    const std::uint32_t from = std::max(end, lo), to = std::min(pl.reach[b], hi);
+                    for (std::uint32_t i = from; i < to; ++i) out[i] += halo_[b][i - end];
+                }
+                for (std::uint32_t i = lo; i < hi; ++i) finish(i, out[i]);
+            }
+        }
+    }
+
+    template <class F>
+    void run(const PairList& pl, std::vector<T>& out, const T zero, F pair) {
+        run(pl, out, zero, pair, [](std::uint32_t, const T&) {});
+    }
+
+private:
+    std::vector<std::vector<T>> halo_;
+};
+
+}  // namespace emps
