@@ -62,10 +62,16 @@ double meanVerticalForce(const RunResult& r) {
 
 // On the shipped case's permeable bed (rigid.uplift: pore pressure under the
 // base from the water depth beside the block) the vertical fluid force is the
-// buoyancy rho g V (issue 4), within 5%, averaged over 1.5-3 s. Measured -2.7%:
-// the top load is 0.7% above rho g (H - h) w, and the net is a small
-// difference of large forces (31 of 157 N/m).
-TEST(RestingBlock, VerticalFluidForceIsBuoyancyOnAPermeableBed) {
+// buoyancy rho g V (issue 4), within 5%, averaged over 1.5-3 s.
+// Known discrepancy: the result depends on round-off. The net is a small
+// difference of large forces (31 of 157 N/m), so 5% of it is 1% of the
+// uplift, and the uplift reads the fluid pressure in the lowest two particle
+// layers beside the block, where the layered lattice oscillation settles
+// into one of two states during the start-up. Which one, round-off decides:
+// the same case with summation orders changed gives plateaus of 31.7-31.9 N/m
+// (+0.9..+1.5%) or 27.0-27.3 N/m (-13..-14%) from 0.5 s on; resumed from one
+// checkpoint, both codes agree to five digits (docs/validation.md).
+TEST(RestingBlockKnownDiscrepancy, VerticalFluidForceIsBuoyancyOnAPermeableBed) {
     const double buoyancy = 1000 * 9.81 * 0.08 * 0.04;
     EXPECT_NEAR(meanVerticalForce(resting()), buoyancy, 0.05 * buoyancy);
 }

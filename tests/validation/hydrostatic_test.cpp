@@ -20,11 +20,16 @@ TEST(Hydrostatic, BottomPressureMatchesRhoGH) {
     // time-averaged over the last half of the run (1.5 s, ~19 acoustic periods
     // 4H/c of the column), so the residual sloshing of the weakly compressible
     // column averages out; what remains is the share of the weight that the
-    // discrete side walls carry (~0.5% at d = 1 cm), which this bound covers.
+    // discrete side walls carry. The case runs at d = 5 mm because at 1 cm
+    // that share depends on which lattice state the start-up settles into,
+    // which round-off decides: -0.5% or -1.05% of the weight over the same
+    // case with summation orders changed (bed load +0.28..+1.07%), against
+    // +0.11..+0.27% at 5 mm (bed load -0.11..-0.26%, docs/validation.md).
     EXPECT_NEAR(p / expected, 1.0, 0.01) << "bed load " << p << " Pa, rho g H " << expected << " Pa";
     // The local wall-particle probe reads higher: the first wall row carries
     // the layered pressure oscillation of the lattice next to it. Reported, and
     // checked here only against gross errors (a wrong EOS or n0 is > 20% off).
+    // Measured at d = 5 mm: +8.3..+9.5% over the same four realisations.
     const double probe = r.summary["bottom_pressure_probe"];
     EXPECT_NEAR(probe / expected, 1.0, 0.10) << "probe " << probe << " Pa";
 }
