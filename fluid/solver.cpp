@@ -132,7 +132,7 @@ void Solver::pressureGradientAndCorrect() {
 }
 
 void Solver::step() {
-    force_.clear();  // filled again below when asked; a search after the prediction reorders only this step's
+    force_.clear();  // refilled below when asked, so a search after the prediction reorders only this step's viscous part
     buildLists();
     viscosityAndGravity();
     const double maxMove = predict();
