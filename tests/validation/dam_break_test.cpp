@@ -1,6 +1,7 @@
 // Dam break (n^2 = 2) against Martin & Moyce (1952) and against itself at two resolutions.
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 #include <gtest/gtest.h>
 #include <sstream>
 
@@ -15,7 +16,10 @@ struct Point {
 
 std::vector<Point> martinMoyce() {
     // ../shared/data beside the repository (read-only reference data).
-    std::ifstream in(std::string(EMPS_SOURCE_DIR) + "/../shared/data/martin_moyce_1952_n2.csv");
+    const std::string path = std::string(EMPS_SOURCE_DIR) + "/../shared/data/martin_moyce_1952_n2.csv";
+    std::ifstream in(path);
+    // Without the data the comparison below would pass over an empty list.
+    if (!in) throw std::runtime_error("no Martin & Moyce data at " + path);
     std::vector<Point> pts;
     std::string line;
     while (std::getline(in, line)) {
