@@ -60,6 +60,8 @@ void writeCheckpoint(const std::string& dir, const Checkpoint& c) {
     h5::write(f, "kind", H5T_NATIVE_UINT8, p.kind.data(), n, 1);
     h5::write(f, "id", H5T_NATIVE_INT64, p.id.data(), n, 1);
     h5::write(f, "body", H5T_NATIVE_INT32, p.body.data(), n, 1);
+    if (c.searchPositions.size() == n)
+        h5::write(f, "search_position", H5T_NATIVE_DOUBLE, c.searchPositions.data(), n, kDim);
     h5::attrDoubles(f, "time", {c.time});
     nlohmann::json head = c.state;
     head["steps"] = c.steps;
@@ -89,6 +91,8 @@ Checkpoint readCheckpoint(const std::string& dir) {
         h5::read(f, "id", H5T_NATIVE_INT64, p.id);
         h5::read(f, "body", H5T_NATIVE_INT32, p.body);
         h5::read(f, "state_cbor", H5T_NATIVE_UINT8, bytes);
+        if (H5Lexists(f, "search_position", H5P_DEFAULT) > 0)
+            h5::read(f, "search_position", H5T_NATIVE_DOUBLE, c.searchPositions, kDim);
         p.kind.resize(kinds.size());
         for (std::size_t i = 0; i < kinds.size(); ++i) p.kind[i] = static_cast<Kind>(kinds[i]);
         c.state = nlohmann::json::from_cbor(bytes);

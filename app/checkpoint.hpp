@@ -16,6 +16,7 @@ struct Checkpoint {
     double time = 0;
     long steps = 0;
     nlohmann::json state;  // everything else, by owner ("solver", "channel", "blocks", ...)
+    std::vector<Vec> searchPositions;  // the solver's last pair search (Solver::resumePairs)
 };
 
 // dir/checkpoint.h5, written to a temporary and renamed over the old one: an

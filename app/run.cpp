@@ -141,6 +141,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     if (resumed) {
         const auto& st = resumed->state;
         solver.setClock(resumed->time, resumed->steps, st.at("rebuilds").get<long>());
+        solver.resumePairs(resumed->searchPositions);
         if (channel) {
             const auto& c = st.at("channel");
             channel->restore({c.at("shift"), c.at("crest"), c.at("station_depth"), c.at("added"), c.at("removed")});
@@ -158,7 +159,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     }
     auto checkpoint = [&] {
         if (opt.outDir.empty()) return;
-        Checkpoint c{solver.particles(), solver.time(), solver.steps(), {}};
+        Checkpoint c{solver.particles(), solver.time(), solver.steps(), {}, solver.searchPositions()};
         auto& st = c.state;
         st["case"] = caseFingerprint(scene);
         st["rebuilds"] = solver.neighbourRebuilds();

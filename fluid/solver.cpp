@@ -61,7 +61,42 @@ void Solver::buildLists() {
         fluid_[i] = integrates(k) ? 1 : 0;
     }
     buildPairs(cells_, p_.pos, needs_, grid_.cell, pl_);
+    built_ = {p_.pos, p_.id, p_.kind};
     ++rebuilds_;
+}
+
+// The pairs of the last search stay complete while no particle has moved more
+// than half the skin from where it was then (a pair closer than r_e now was
+// closer than r_e (1 + skin) then), and while the particles are the same ones
+// with the same kinds (the open channel adds, removes and converts them).
+double Solver::maxDisplacementSinceSearch() const {
+    const std::size_t n = p_.size();
+    double m2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : m2)
+    for (std::size_t i = 0; i < n; ++i) m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm());
+    return std::sqrt(m2);
+}
+
+bool Solver::pairsStillValid() const {
+    return built_.pos.size() == p_.size() && pl_.rows() == p_.size() && built_.id == p_.id && built_.kind == p_.kind &&
+           2.0 * maxDisplacementSinceSearch() <= prm_.skin * re_;
+}
+
+std::vector<Vec> Solver::searchPositions() const {
+    if (built_.id != p_.id || built_.kind != p_.kind) return {};
+    return built_.pos;
+}
+
+void Solver::resumePairs(const std::vector<Vec>& positions) {
+    if (positions.size() != p_.size()) return;  // none saved, or another particle set: the next step searches
+    // The particles are still in the cell order of those positions, so the
+    // search permutes nothing and finds the pairs that the run had.
+    std::vector<Vec> now = positions;
+    p_.pos.swap(now);
+    const long rebuilds = rebuilds_;
+    buildLists();
+    rebuilds_ = rebuilds;
+    p_.pos.swap(now);
 }
 
 // Step 1a: a_i = nu <lap u>_i + g. With boundary forces, each non-fluid
@@ -133,12 +168,12 @@ void Solver::pressureGradientAndCorrect() {
 
 void Solver::step() {
     force_.clear();  // refilled below when asked, so a search after the prediction reorders only this step's viscous part
-    buildLists();
+    if (!pairsStillValid()) buildLists();
     viscosityAndGravity();
     const double maxMove = predict();
     lastMaxMove_ = maxMove;
-    // Relative displacement of a pair is at most 2 maxMove; past the skin, search again at r*.
-    if (2.0 * maxMove > prm_.skin * re_) buildLists();
+    // The density needs every pair within r_e at r*: past half the skin, search again there.
+    if (2.0 * maxDisplacementSinceSearch() > prm_.skin * re_) buildLists();
     densityAndPressure();
     pressureGradientAndCorrect();
     if (prm_.aids.collision) collide();

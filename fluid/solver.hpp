@@ -39,9 +39,11 @@ struct FluidParams {
     double viscosity = 0.0;       // nu, m^2/s
     double soundSpeed = 0.0;      // c, m/s
     Vec gravity = Vec::Zero();    // m/s^2
-    // Neighbour radius is r_e (1 + skin): pairs that come into range between
-    // the search at r^n and the density at r* are then never missed.
-    double skin = 0.1;
+    // Neighbour radius is r_e (1 + skin). The pairs are searched again only
+    // when a particle has moved more than skin r_e / 2 since the last search
+    // (or particles were added, removed or changed kind), so none within r_e
+    // is ever missed; a larger skin searches less often and sums more pairs.
+    double skin = 0.2;
     // Wall and block particles with no fluid in the adjacent cells get no row
     // (their pressure is 0 either way); false gives every one a row (the plain scheme).
     bool skipDryWalls = true;
@@ -79,9 +81,17 @@ public:
     // particle during the last step; filled only with params.boundaryForces.
     const std::vector<Vec>& boundaryForce() const { return force_; }
     long neighbourRebuilds() const { return rebuilds_; }
+    // The pairs are reused over steps (Verlet skin). A restart that wants the
+    // same pairs as the run it continues saves where the particles were at
+    // the last search and hands that back before the first step.
+    // (Empty when the particles are no longer those of that search.)
+    std::vector<Vec> searchPositions() const;
+    void resumePairs(const std::vector<Vec>& positions);
 
 private:
     void buildLists();
+    double maxDisplacementSinceSearch() const;
+    bool pairsStillValid() const;
     void viscosityAndGravity();
     double predict();
     void densityAndPressure();
@@ -103,7 +113,12 @@ private:
     static constexpr double kMaxMoveFraction = 0.5;
     Grid grid_;
     CellList cells_;
-    PairList pl_;  // built at r^n (or at r* after a search past the skin), radius r_e (1 + skin)
+    PairList pl_;  // radius r_e (1 + skin), built where built_ says
+    struct Built {
+        std::vector<Vec> pos;
+        std::vector<std::int64_t> id;
+        std::vector<Kind> kind;
+    } built_;
     std::vector<std::uint8_t> needs_;
     std::vector<std::uint8_t> fluid_;  // 1 for the particles that the scheme integrates
     std::vector<std::uint8_t> wet_;
