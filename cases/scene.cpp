@@ -15,9 +15,11 @@ namespace {
 // neighbour shell per step at most; the paper runs at 0.3.
 // Measured limits of c dt / d (docs/stability.md, the dam break with an
 // obstacle): the plain scheme blows up at 0.4 for every c tried, and runs at
-// 0.3 (the paper's value) for Mach numbers up to 0.2; the collision model or
-// shifting keeps it stable at 0.4. The Mach limit: at u_max / c = 0.4 the
-// plain scheme failed even at 0.3.
+// 0.3 (the paper's value) for Mach numbers up to 0.2; the collision model
+// keeps it stable at 0.4. Shifting does not earn the larger step: at c = 30 m/s
+// it failed at 0.4 (and ran at 0.5) once the summation order changed, so its
+// margin there is chance. The Mach limit: at u_max / c = 0.4 the plain scheme
+// failed even at 0.3.
 constexpr double kMaxAcousticCfl = 0.3;
 constexpr double kMaxAcousticCflAided = 0.4;
 constexpr double kMaxMach = 0.3;
@@ -55,7 +57,7 @@ void readCommon(const CaseReader& in, Scene& s) {
     a.surfaceThreshold = in.positive("stability.surface_threshold", a.surfaceThreshold);
 }
 
-bool aided(const FluidParams& f) { return f.aids.collision || f.aids.shifting; }
+bool aided(const FluidParams& f) { return f.aids.collision; }
 double acousticLimit(const FluidParams& f) { return aided(f) ? kMaxAcousticCflAided : kMaxAcousticCfl; }
 
 // The limits refuse a case before the run; the stress sweeps
@@ -70,7 +72,7 @@ void checkLimits(const CaseReader& in, const Scene& s) {
     const double cfl = f.soundSpeed * f.dt / f.spacing;
     if (cfl > acousticLimit(f) + 1e-12)
         limit("time.dt", fmt::format("breaks the acoustic CFL condition: c dt / d = {:.3g} > {}{}", cfl, acousticLimit(f),
-                                     aided(f) ? "" : fmt::format(" ({} with a stability aid on)", kMaxAcousticCflAided)));
+                                     aided(f) ? "" : fmt::format(" ({} with the collision model on)", kMaxAcousticCflAided)));
     const double vis = f.viscosity * f.dt / (f.spacing * f.spacing);
     if (vis > kMaxViscousNumber)
         limit("time.dt", fmt::format("breaks the viscous limit: nu dt / d^2 = {:.3g} > {:.3g}", vis, kMaxViscousNumber));

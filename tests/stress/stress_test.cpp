@@ -80,7 +80,7 @@ TEST(Stress, DropJetDoubledInflow) {
 // The map of docs/stability.md: the dam break with an obstacle at d = 1 cm
 // over sound speed c and Courant number c dt / d, plain and with each aid.
 // The case reader's limits rest on it: every point they admit must run to the
-// end (plain: c dt / d <= 0.3; with an aid: <= 0.4; Mach <= 0.3), and the
+// end (c dt / d <= 0.3; with the collision model: <= 0.4; Mach <= 0.3), and the
 // plain scheme must fail at 0.4 for the paper's c = 15 m/s (else the limit is
 // needlessly tight). The whole map goes to stress_map.md in the build folder.
 TEST(Stress, SoundSpeedTimeStepMap) {
@@ -105,7 +105,7 @@ TEST(Stress, SoundSpeedTimeStepMap) {
                 const RunResult r = cases_test::runCase("dam_break_obstacle.toml", o);
                 const bool ok = r.status == "ok";
                 md << (ok ? " ok |" : fmt::format(" fails at {:.2f} s |", r.summary["simulated_time"].get<double>()));
-                const bool admitted = cr <= (set.empty() ? 0.3 : 0.4) + 1e-9 && uMax / c <= 0.3;
+                const bool admitted = cr <= (aid == "collision" ? 0.4 : 0.3) + 1e-9 && uMax / c <= 0.3;
                 if (admitted) {
                     EXPECT_TRUE(ok) << aid << ", c = " << c << ", c dt/d = " << cr << ": " << r.status;
                 }
