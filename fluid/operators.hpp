@@ -14,11 +14,6 @@ namespace emps {
 
 // The operators' last argument, finish(i, value), runs once per particle with
 // its value, inside the operator's parallel region (pair_sums.hpp).
-struct NoFinish {
-    template <class T>
-    void operator()(std::uint32_t, const T&) const {}
-};
-
 // n_i = sum_j w(|r_j - r_i|). Also stores, for each pair s,
 // gradFactor[s] = w_grad(|r_ij|) / |r_ij|^2 (0 beyond r_e), which the pressure
 // gradient at the same positions reuses instead of a second square root.

@@ -12,14 +12,20 @@ namespace emps {
 // give to particles past its end in its halo; the halos are added afterwards,
 // block by block in ascending order. Every total is so summed in an order
 // fixed by the list: the same bits at any thread count.
+// The default finish of PairSums::run: nothing per particle.
+struct NoFinish {
+    template <class T>
+    void operator()(std::uint32_t, const T&) const {}
+};
+
 template <class T>
 class PairSums {
 public:
     // pair(i, j, s, toI, toJ) adds pair s's terms to toI and toJ; then
     // finish(i, total) is called once per particle with its total (in the
     // same parallel region: no pass of its own; nothing reads the particles then).
-    template <class F, class G>
-    void run(const PairList& pl, std::vector<T>& out, const T zero, F pair, G finish) {
+    template <class F, class G = NoFinish>
+    void run(const PairList& pl, std::vector<T>& out, const T zero, F pair, G finish = {}) {
         const std::size_t nb = pl.blocks();
         out.resize(pl.rows());
         halo_.resize(nb);
@@ -53,11 +59,6 @@ public:
                 for (std::uint32_t i = lo; i < hi; ++i) finish(i, out[i]);
             }
         }
-    }
-
-    template <class F>
-    void run(const PairList& pl, std::vector<T>& out, const T zero, F pair) {
-        run(pl, out, zero, pair, [](std::uint32_t, const T&) {});
     }
 
 private:

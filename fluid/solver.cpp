@@ -77,15 +77,13 @@ double Solver::maxDisplacementSinceSearch() const {
     return std::sqrt(m2);
 }
 
+bool Solver::sameParticlesAsSearch() const { return built_.id == p_.id && built_.kind == p_.kind; }
+
 bool Solver::pairsStillValid() const {
-    return built_.pos.size() == p_.size() && pl_.rows() == p_.size() && built_.id == p_.id && built_.kind == p_.kind &&
-           2.0 * maxDisplacementSinceSearch() <= prm_.skin * re_;
+    return sameParticlesAsSearch() && 2.0 * maxDisplacementSinceSearch() <= prm_.skin * re_;
 }
 
-std::vector<Vec> Solver::searchPositions() const {
-    if (built_.id != p_.id || built_.kind != p_.kind) return {};
-    return built_.pos;
-}
+std::vector<Vec> Solver::searchPositions() const { return sameParticlesAsSearch() ? built_.pos : std::vector<Vec>{}; }
 
 void Solver::resumePairs(const std::vector<Vec>& positions) {
     if (positions.size() != p_.size()) return;  // none saved, or another particle set: the next step searches
@@ -121,12 +119,13 @@ void Solver::viscosityAndGravity() {
                });
 }
 
-// Step 1b: u* = u^n + dt a, r* = r^n + dt u*. Returns the largest |dt u*|.
-double Solver::predict() {
+// Step 1b: u* = u^n + dt a, r* = r^n + dt u*. Returns the largest |dt u*| and,
+// in the same pass, the largest displacement since the last search.
+Solver::Moves Solver::predict() {
     const std::size_t n = p_.size();
     const double dt = prm_.dt;
-    double maxMove = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : maxMove)
+    double maxMove = 0.0, maxShift2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : maxMove, maxShift2)
     for (std::size_t i = 0; i < n; ++i) {
         const Kind k = p_.kind[i];
         if (integrates(k)) p_.vel[i] += dt * acc_[i];
@@ -134,8 +133,9 @@ double Solver::predict() {
             p_.pos[i] += dt * p_.vel[i];
             maxMove = std::max(maxMove, dt * p_.vel[i].norm());
         }
+        maxShift2 = std::max(maxShift2, (p_.pos[i] - built_.pos[i]).squaredNorm());
     }
-    return maxMove;
+    return {maxMove, std::sqrt(maxShift2)};
 }
 
 // Step 2: number density and pressure at r* (paper eqs. 8-10), for the
@@ -170,10 +170,10 @@ void Solver::step() {
     force_.clear();  // refilled below when asked, so a search after the prediction reorders only this step's viscous part
     if (!pairsStillValid()) buildLists();
     viscosityAndGravity();
-    const double maxMove = predict();
-    lastMaxMove_ = maxMove;
+    const Moves moves = predict();
+    lastMaxMove_ = moves.step;
     // The density needs every pair within r_e at r*: past half the skin, search again there.
-    if (2.0 * maxDisplacementSinceSearch() > prm_.skin * re_) buildLists();
+    if (2.0 * moves.sinceSearch > prm_.skin * re_) buildLists();
     densityAndPressure();
     pressureGradientAndCorrect();
     if (prm_.aids.collision) collide();
@@ -209,7 +209,9 @@ std::optional<Fault> Solver::check() const {
 // pairs of the last step hold every such pair (radius 2.3 d), so this costs one
 // pass over the pairs; check() makes it every kWallCheckEvery steps.
 std::optional<Fault> Solver::wallPenetration() const {
-    if (steps_ % kWallCheckEvery != 0 || pl_.rows() != p_.size()) return std::nullopt;
+    // After the open channel has added, removed or converted particles, the
+    // pairs' indices no longer name the same particles: the next step searches.
+    if (steps_ % kWallCheckEvery != 0 || !sameParticlesAsSearch()) return std::nullopt;
     const std::size_t n = p_.size();
     const double lim2 = prm_.spacing * prm_.spacing;
     std::size_t bad = n;

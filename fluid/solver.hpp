@@ -91,9 +91,14 @@ public:
 private:
     void buildLists();
     double maxDisplacementSinceSearch() const;
+    bool sameParticlesAsSearch() const;
     bool pairsStillValid() const;
     void viscosityAndGravity();
-    double predict();
+    struct Moves {
+        double step;         // largest |dt u*| of this prediction
+        double sinceSearch;  // largest distance from the position at the last search
+    };
+    Moves predict();
     void densityAndPressure();
     void pressureGradientAndCorrect();
     std::optional<Fault> wallPenetration() const;

@@ -20,7 +20,6 @@ bool isFluid(Kind k) { return k == Kind::Fluid; }
 // depend on the order or the thread count. The impulses on block particles
 // are not passed to the blocks (they stay small: docs/stability.md).
 void Solver::collide() {
-    const std::size_t n = p_.size();
     const double lim = prm_.aids.collisionDistance * prm_.spacing, lim2 = lim * lim;
     const double e = prm_.aids.collisionRestitution, dt = prm_.dt;
     const Vec* __restrict pos = p_.pos.data();
@@ -39,13 +38,11 @@ void Solver::collide() {
         const bool both = isFluid(ki) && isFluid(kj);
         di -= (both ? 0.5 : 1.0) * impulse;  // a boundary particle's share is dropped below
         dj += (both ? 0.5 : 1.0) * impulse;
+    }, [&](std::uint32_t i, const Vec& du) {
+        if (!isFluid(p_.kind[i])) return;
+        p_.vel[i] += du;
+        p_.pos[i] += dt * du;
     });
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-        if (isFluid(p_.kind[i])) {
-            p_.vel[i] += delta_[i];
-            p_.pos[i] += dt * delta_[i];
-        }
 }
 
 // Shifting after Xu et al. (2009): delta r_i = C U_max dt sum_j (rbar_i / r_ij)^2 (r_i - r_j) / r_ij
@@ -78,14 +75,11 @@ void Solver::shift() {
         si[1] += 1.0, sj[1] += 1.0;
         si.template tail<kDim>() += push;
         sj.template tail<kDim>() -= push;
-    });
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Sums& t = shiftTotals_[i];
-        if (!isFluid(p_.kind[i]) || p_.numberDensity[i] < nSurface || t[1] == 0.0) continue;
+    }, [&](std::uint32_t i, const Sums& t) {
+        if (!isFluid(p_.kind[i]) || p_.numberDensity[i] < nSurface || t[1] == 0.0) return;
         const double rbar = t[0] / t[1];
         p_.pos[i] += (scale * rbar * rbar) * t.template tail<kDim>();
-    }
+    });
 }
 
 }  // namespace emps
