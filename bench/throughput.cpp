@@ -31,6 +31,10 @@ void DamBreak(benchmark::State& state) { run(state, "dam_break.toml"); }
 void DropJet(benchmark::State& state) { run(state, "drop_jet.toml"); }
 }  // namespace
 
-BENCHMARK(DamBreak)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
-BENCHMARK(DropJet)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+// A fixed number of steps, so that both thread counts time the same stretch of
+// the flow (with a minimum time the faster one ran further into the collapse,
+// where the particles move faster and the pairs are searched more often).
+// Dam break: steps 200-5200 of its 6000 (t = 0.01-0.26 s).
+BENCHMARK(DamBreak)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5000)->UseRealTime();
+BENCHMARK(DropJet)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3000)->UseRealTime();
 BENCHMARK_MAIN();

@@ -1,6 +1,7 @@
 #include "fluid/neighbours.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "fluid/parallel.hpp"
 
@@ -21,20 +22,45 @@ std::uint32_t CellList::cellIndex(const IVec& c) const {
     return idx;
 }
 
+// A counting sort in one parallel region: each thread counts the particles
+// of its contiguous share per cell, the counts become each thread's starting
+// slot in each cell, and each thread places its share. Within a cell the
+// particles stay in index order (thread 0's share holds the lowest indices),
+// as a serial sort would leave them: the same order at any thread count.
 void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
     grid = g;
     const std::size_t nCells = static_cast<std::size_t>(g.cells.prod());
     const std::size_t n = pos.size();
+    const int maxThreads = threadCount();
     cellOf.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) cellOf[i] = cellIndex(cellCoord(pos[i]));
-    cellStart.assign(nCells + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) ++cellStart[cellOf[i] + 1];
-    for (std::size_t c = 0; c < nCells; ++c) cellStart[c + 1] += cellStart[c];
     sorted.resize(n);
-    // Serial fill keeps the order within a cell by particle index: deterministic.
-    std::vector<std::uint32_t> cursor(cellStart.begin(), cellStart.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted[cursor[cellOf[i]]++] = static_cast<std::uint32_t>(i);
+    cellStart.resize(nCells + 1);
+    slots_.resize(nCells * static_cast<std::size_t>(maxThreads));
+    shareTotal_.resize(static_cast<std::size_t>(maxThreads));
+#pragma omp parallel num_threads(maxThreads)
+    {
+        const auto nt = static_cast<std::size_t>(teamSize()), t = static_cast<std::size_t>(threadIndex());
+        const std::size_t pb = n * t / nt, pe = n * (t + 1) / nt;
+        const std::size_t cb = nCells * t / nt, ce = nCells * (t + 1) / nt;
+        std::uint32_t* mine = slots_.data() + t * nCells;
+        std::fill(mine, mine + nCells, 0u);
+        for (std::size_t i = pb; i < pe; ++i) ++mine[cellOf[i] = cellIndex(cellCoord(pos[i]))];
+#pragma omp barrier
+        std::uint32_t total = 0;  // particles in this thread's range of cells
+        for (std::size_t c = cb; c < ce; ++c)
+            for (std::size_t u = 0; u < nt; ++u) total += slots_[u * nCells + c];
+        shareTotal_[t] = total;
+#pragma omp barrier
+        std::uint32_t run = 0;
+        for (std::size_t u = 0; u < t; ++u) run += shareTotal_[u];
+        for (std::size_t c = cb; c < ce; ++c) {
+            cellStart[c] = run;
+            for (std::size_t u = 0; u < nt; ++u) run += std::exchange(slots_[u * nCells + c], run);
+        }
+        if (t + 1 == nt) cellStart[nCells] = static_cast<std::uint32_t>(n);
+#pragma omp barrier
+        for (std::size_t i = pb; i < pe; ++i) sorted[mine[cellOf[i]]++] = static_cast<std::uint32_t>(i);
+    }
 }
 
 void CellList::adoptSortedOrder() {
@@ -91,8 +117,12 @@ void cutBlocks(PairList& out) {
         const auto it = std::lower_bound(out.offset.begin(), out.offset.end() - 1, target);
         out.blockStart[b] = std::max(out.blockStart[b - 1], static_cast<std::uint32_t>(it - out.offset.begin()));
     }
-#pragma omp parallel for schedule(static)
-    for (std::size_t b = 0; b < nb; ++b) {
+}
+
+// Inside a parallel region: the index past the farthest partner of each block.
+void findReach(PairList& out) {
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < out.blocks(); ++b) {
         std::uint32_t r = out.blockStart[b + 1];
         for (std::uint32_t s = out.offset[out.blockStart[b]]; s < out.offset[out.blockStart[b + 1]]; ++s)
             r = std::max(r, out.index[s] + 1);
@@ -101,36 +131,40 @@ void cutBlocks(PairList& out) {
 }
 }  // namespace
 
+// One parallel region: the wanted cells, each thread's rows into its own
+// buffer, the offsets, the rows copied together, the blocks and their reach.
 void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
                 double radius, PairList& out) {
     const std::size_t n = pos.size();
     const double r2 = radius * radius;
-    out.offset.assign(n + 1, 0);
-    const int nThreads = threadCount();
-    // Cells holding a particle that needs pairs: a row that needs none (a dummy,
-    // a dry wall) searches only those, and in most of the boundary there are none.
+    out.offset.resize(n + 1);
+    out.offset[0] = 0;
+    const int maxThreads = threadCount();
     const std::size_t nCells = cells.cellStart.size() - 1;
     auto& wanted = out.wantedCells;
     wanted.resize(nCells);
-#pragma omp parallel for schedule(static)
-    for (std::size_t c = 0; c < nCells; ++c)
-        wanted[c] = std::any_of(needs.begin() + cells.cellStart[c], needs.begin() + cells.cellStart[c + 1],
-                                [](std::uint8_t x) { return x != 0; });
-    // Each thread fills its own contiguous block of rows, then the blocks are
-    // concatenated in thread order: one search pass, the same list at any
-    // thread count.
     auto& local = out.scratch;
-    local.resize(static_cast<std::size_t>(nThreads));
+    local.resize(static_cast<std::size_t>(maxThreads));
+    out.rowsOfThread.resize(static_cast<std::size_t>(maxThreads));
     // Thread 0 writes its rows into the old list's storage, which then becomes
     // the new list: the rows are copied once fewer and held once fewer.
     std::swap(out.index, local[0]);
-#pragma omp parallel num_threads(nThreads)
+#pragma omp parallel num_threads(maxThreads)
     {
-        const int t = threadIndex();
-        auto& buf = local[static_cast<std::size_t>(t)];
+        // Cells holding a particle that needs pairs: a row that needs none (a
+        // dummy, a dry wall) searches only those, and in most of the boundary
+        // there are none.
+#pragma omp for schedule(static)
+        for (std::size_t c = 0; c < nCells; ++c)
+            wanted[c] = std::any_of(needs.begin() + cells.cellStart[c], needs.begin() + cells.cellStart[c + 1],
+                                    [](std::uint8_t x) { return x != 0; });
+        // Each thread fills its own contiguous share of rows; the shares are
+        // then concatenated in thread order: one search pass, the same list at
+        // any thread count.
+        const auto nt = static_cast<std::size_t>(teamSize()), t = static_cast<std::size_t>(threadIndex());
+        auto& buf = local[t];
         std::size_t used = 0;  // buf keeps its size between calls: no clearing, no zero-fill
-        const std::size_t chunk = (n + nThreads - 1) / nThreads;
-        const std::size_t begin = std::min(n, chunk * t), end = std::min(n, begin + chunk);
+        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
         for (std::size_t i = begin; i < end; ++i) {
             const std::size_t before = used;
             const Vec pi = pos[i];
@@ -151,19 +185,27 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
             });
             out.offset[i + 1] = static_cast<std::uint32_t>(used - before);
         }
+        out.rowsOfThread[t] = used;
+#pragma omp barrier
+        // Row lengths into offsets, each thread over its own rows from where
+        // the shares before it end.
+        std::uint32_t run = 0;
+        for (std::size_t u = 0; u < t; ++u) run += static_cast<std::uint32_t>(out.rowsOfThread[u]);
+        for (std::size_t i = begin; i < end; ++i) out.offset[i + 1] = run += out.offset[i + 1];
 #pragma omp barrier
 #pragma omp single
         {
-            for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
             local[0].resize(out.offset[n]);  // thread 0's rows are already in place
+            cutBlocks(out);
         }
-        // Each thread's rows start where its first row's offset says.
         if (t > 0)
             std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used),
                       local[0].begin() + static_cast<std::ptrdiff_t>(out.offset[begin]));
+#pragma omp barrier
+#pragma omp single
+        std::swap(out.index, local[0]);
+        findReach(out);
     }
-    std::swap(out.index, local[0]);
-    cutBlocks(out);
 }
 
 }  // namespace emps

@@ -25,6 +25,10 @@ struct CellList {
     void adoptSortedOrder();
     std::uint32_t cellIndex(const IVec& c) const;
     IVec cellCoord(const Vec& p) const;
+
+private:
+    std::vector<std::uint32_t> slots_;       // per thread and cell: count, then next slot
+    std::vector<std::uint32_t> shareTotal_;  // per thread: particles in its range of cells
 };
 
 // Every pair {i, j} closer than the search radius once, in the row of the
@@ -43,6 +47,7 @@ struct PairList {
     std::size_t rows() const { return offset.empty() ? 0 : offset.size() - 1; }
     std::size_t blocks() const { return reach.size(); }
     std::vector<std::vector<std::uint32_t>> scratch;  // one buffer per thread, kept warm
+    std::vector<std::size_t> rowsOfThread;
     std::vector<std::uint8_t> wantedCells;
 };
 

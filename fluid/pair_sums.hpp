@@ -2,9 +2,11 @@
 // Sums of pair terms over a half-pair list into per-particle totals: each
 // pair's term is computed once and added to both of its particles.
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include "fluid/neighbours.hpp"
+#include "fluid/parallel.hpp"
 
 namespace emps {
 
@@ -22,18 +24,22 @@ template <class T>
 class PairSums {
 public:
     // pair(i, j, s, toI, toJ) adds pair s's terms to toI and toJ; then
-    // finish(i, total) is called once per particle with its total (in the
-    // same parallel region: no pass of its own; nothing reads the particles then).
+    // finish(i, total) or finish(i, total, thread) is called once per particle
+    // with its total (in the same parallel region: no pass of its own; nothing
+    // reads the particles then). The thread index is for per-thread reductions.
     template <class F, class G = NoFinish>
     void run(const PairList& pl, std::vector<T>& out, const T zero, F pair, G finish = {}) {
         const std::size_t nb = pl.blocks();
         out.resize(pl.rows());
         halo_.resize(nb);
         const std::uint32_t* __restrict idx = pl.index.data();
+        claims_.reset(nb, threadCount());
 #pragma omp parallel
         {
-#pragma omp for schedule(static)
-            for (std::size_t b = 0; b < nb; ++b) {
+            // Shared with stealing (parallel.hpp): a block's cost is not its
+            // pair count alone, and a VM core is at times slower than the
+            // other; with fixed shares one thread idled up to a fifth of the loop.
+            claims_.run([&](std::size_t b) {
                 const std::uint32_t lo = pl.blockStart[b], hi = pl.blockStart[b + 1];
                 auto& h = halo_[b];
                 h.assign(pl.reach[b] - hi, zero);
@@ -47,8 +53,10 @@ public:
                     }
                     own[i] += ti;
                 }
-            }
-#pragma omp for schedule(static)
+            });
+#pragma omp barrier
+            const int thread = threadIndex();
+#pragma omp for schedule(static) nowait  // the region's end waits anyway
             for (std::size_t c = 0; c < nb; ++c) {
                 const std::uint32_t lo = pl.blockStart[c], hi = pl.blockStart[c + 1];
                 for (std::size_t b = 0; b < c; ++b) {
@@ -56,13 +64,19 @@ public:
                     const std::uint32_t from = std::max(end, lo), to = std::min(pl.reach[b], hi);
                     for (std::uint32_t i = from; i < to; ++i) out[i] += halo_[b][i - end];
                 }
-                for (std::uint32_t i = lo; i < hi; ++i) finish(i, out[i]);
+                for (std::uint32_t i = lo; i < hi; ++i) {
+                    if constexpr (std::is_invocable_v<G&, std::uint32_t, const T&, int>)
+                        finish(i, out[i], thread);
+                    else
+                        finish(i, out[i]);
+                }
             }
         }
     }
 
 private:
     std::vector<std::vector<T>> halo_;
+    BlockClaims claims_;
 };
 
 }  // namespace emps

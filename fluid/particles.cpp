@@ -2,23 +2,16 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <new>
-#include <type_traits>
 
 namespace emps {
 
 namespace {
-// One scratch buffer of raw bytes serves every field (the widest is 16 bytes
-// per particle), instead of one buffer per type.
+// dst sized as src, with at least its capacity: after a swap the field keeps
+// the reserve that was made for it.
 template <class T>
-void applyOrder(std::vector<T>& field, const std::vector<std::uint32_t>& order, std::vector<std::byte>& bytes) {
-    static_assert(std::is_trivially_destructible_v<T> && alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
-    if (bytes.size() < order.size() * sizeof(T)) bytes.resize(order.size() * sizeof(T));
-    T* scratch = reinterpret_cast<T*>(bytes.data());
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < order.size(); ++i) new (scratch + i) T(field[order[i]]);
-    // Copy back rather than swap, so the field keeps its reserved capacity.
-    std::copy(scratch, scratch + order.size(), field.begin());
+void shape(std::vector<T>& dst, const std::vector<T>& src) {
+    if (dst.capacity() < src.capacity()) dst.reserve(src.capacity());
+    dst.resize(src.size());
 }
 
 template <class T>
@@ -50,16 +43,33 @@ void Particles::add(const Vec& p, const Vec& v, Kind k, std::int32_t bodyIndex) 
     body.push_back(bodyIndex);
 }
 
-void Particles::permute(const std::vector<std::uint32_t>& order) {
-    // The scratch keeps its capacity across calls: no allocation once warm.
-    static thread_local std::vector<std::byte> s;
-    applyOrder(pos, order, s);
-    applyOrder(vel, order, s);
-    applyOrder(pressure, order, s);
-    applyOrder(numberDensity, order, s);
-    applyOrder(kind, order, s);
-    applyOrder(id, order, s);
-    applyOrder(body, order, s);
+void Particles::permute(const std::vector<std::uint32_t>& order, Particles& spare) {
+    shape(spare.pos, pos);
+    shape(spare.vel, vel);
+    shape(spare.pressure, pressure);
+    shape(spare.numberDensity, numberDensity);
+    shape(spare.kind, kind);
+    shape(spare.id, id);
+    shape(spare.body, body);
+    // Every field in one pass: one fork and join, each particle's fields read together.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const std::uint32_t k = order[i];
+        spare.pos[i] = pos[k];
+        spare.vel[i] = vel[k];
+        spare.pressure[i] = pressure[k];
+        spare.numberDensity[i] = numberDensity[k];
+        spare.kind[i] = kind[k];
+        spare.id[i] = id[k];
+        spare.body[i] = body[k];
+    }
+    pos.swap(spare.pos);
+    vel.swap(spare.vel);
+    pressure.swap(spare.pressure);
+    numberDensity.swap(spare.numberDensity);
+    kind.swap(spare.kind);
+    id.swap(spare.id);
+    body.swap(spare.body);
 }
 
 std::size_t Particles::removeFlagged(const std::vector<std::uint8_t>& flag) {

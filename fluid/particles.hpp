@@ -27,8 +27,9 @@ struct Particles {
     std::size_t capacity() const { return pos.capacity(); }
     // Appends one particle; id is assigned from a running counter.
     void add(const Vec& p, const Vec& v, Kind k, std::int32_t bodyIndex = -1);
-    // Applies a permutation: new[i] = old[order[i]].
-    void permute(const std::vector<std::uint32_t>& order);
+    // Applies a permutation: new[i] = old[order[i]]. The new fields are
+    // written into spare's, and the old ones left there (its nextId unused).
+    void permute(const std::vector<std::uint32_t>& order, Particles& spare);
     // Removes the particles whose flag is set, keeping the others' order.
     std::size_t removeFlagged(const std::vector<std::uint8_t>& flag);
     std::size_t count(Kind k) const;

@@ -2,6 +2,7 @@
 
 #include "fluid/operators.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
@@ -32,9 +33,10 @@ void Solver::buildLists() {
     // Sorted by cell at every search: each particle's partners are then a few
     // contiguous runs of memory ahead of it (cache locality; a half-pair search).
     cells_.build(grid_, p_.pos);
-    p_.permute(cells_.sorted);
+    p_.permute(cells_.sorted, sortSpare_);
     if (force_.size() == n) {  // a search after the prediction: the viscous part is summed already
         forceOrder_.resize(n);
+#pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = force_[cells_.sorted[k]];
         force_.swap(forceOrder_);
     }
@@ -42,26 +44,32 @@ void Solver::buildLists() {
     // Wall and block particles with no moving fluid in the adjacent cells are
     // out of reach of every fluid particle this step: they get no pairs.
     const std::size_t nCells = cells_.cellStart.size() - 1;
-    wet_.assign(nCells, 0);
-    for (std::size_t i = 0; i < n; ++i)
-        if (moves(p_.kind[i])) wet_[cells_.cellOf[i]] = 1;
+    wet_.resize(nCells);
     needs_.resize(n);
     fluid_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Kind k = p_.kind[i];
-        bool need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
-        if (!need && (k == Kind::Wall || k == Kind::Block)) {
-            const IVec c = cells_.cellCoord(p_.pos[i]);
-            forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(grid_.cells.array() - 1).matrix(),
-                         [&](const IVec& q) { need = need || wet_[cells_.cellIndex(q)]; });
-            if (!need) p_.pressure[i] = p_.numberDensity[i] = 0.0;
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (std::size_t c = 0; c < nCells; ++c)
+            wet_[c] = std::any_of(p_.kind.begin() + cells_.cellStart[c], p_.kind.begin() + cells_.cellStart[c + 1], moves);
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            const Kind k = p_.kind[i];
+            bool need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
+            if (!need && (k == Kind::Wall || k == Kind::Block)) {
+                const IVec c = cells_.cellCoord(p_.pos[i]);
+                forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(grid_.cells.array() - 1).matrix(),
+                             [&](const IVec& q) { need = need || wet_[cells_.cellIndex(q)]; });
+                if (!need) p_.pressure[i] = p_.numberDensity[i] = 0.0;
+            }
+            needs_[i] = need ? 1 : 0;
+            fluid_[i] = integrates(k) ? 1 : 0;
         }
-        needs_[i] = need ? 1 : 0;
-        fluid_[i] = integrates(k) ? 1 : 0;
     }
     buildPairs(cells_, p_.pos, needs_, grid_.cell, pl_);
-    built_ = {p_.pos, p_.id, p_.kind};
+    built_.pos = p_.pos;  // assigned field by field: the storage is reused
+    built_.id = p_.id;
+    built_.kind = p_.kind;
     ++rebuilds_;
 }
 
@@ -69,18 +77,20 @@ void Solver::buildLists() {
 // than half the skin from where it was then (a pair closer than r_e now was
 // closer than r_e (1 + skin) then), and while the particles are the same ones
 // with the same kinds (the open channel adds, removes and converts them).
-double Solver::maxDisplacementSinceSearch() const {
-    const std::size_t n = p_.size();
-    double m2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : m2)
-    for (std::size_t i = 0; i < n; ++i) m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm());
-    return std::sqrt(m2);
-}
-
 bool Solver::sameParticlesAsSearch() const { return built_.id == p_.id && built_.kind == p_.kind; }
 
+// Both conditions in one parallel pass (at the start of every step).
 bool Solver::pairsStillValid() const {
-    return sameParticlesAsSearch() && 2.0 * maxDisplacementSinceSearch() <= prm_.skin * re_;
+    const std::size_t n = p_.size();
+    if (built_.id.size() != n) return false;
+    bool same = true;
+    double m2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(&& : same) reduction(max : m2)
+    for (std::size_t i = 0; i < n; ++i) {
+        same = same && built_.id[i] == p_.id[i] && built_.kind[i] == p_.kind[i];
+        m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm());
+    }
+    return same && 2.0 * std::sqrt(m2) <= prm_.skin * re_;
 }
 
 std::vector<Vec> Solver::searchPositions() const { return sameParticlesAsSearch() ? built_.pos : std::vector<Vec>{}; }
@@ -97,45 +107,51 @@ void Solver::resumePairs(const std::vector<Vec>& positions) {
     p_.pos.swap(now);
 }
 
-// Step 1a: a_i = nu <lap u>_i + g. With boundary forces, each non-fluid
-// particle j takes the reaction of its fluid pairs' viscous terms,
-// m nu <lap u>_j summed over those pairs (m = rho0 d^dim).
-void Solver::viscosityAndGravity() {
+// Steps 1a and 1b: a_i = nu <lap u>_i + g, u* = u^n + dt a_i, r* = r^n + dt u*.
+// With boundary forces, each non-fluid particle j takes the reaction of its
+// fluid pairs' viscous terms, m nu <lap u>_j summed over those pairs
+// (m = rho0 d^dim). The prediction of particle i runs as soon as its
+// Laplacian is complete, in the viscous sum's parallel region: a pass of its
+// own cost a fork and a join per step, ~4% of a step at 2 threads.
+Solver::Moves Solver::viscosityAndPredict() {
     const std::size_t n = p_.size();
-    acc_.resize(n);
-    const double nu = prm_.viscosity;
+    const double nu = prm_.viscosity, dt = prm_.dt;
     if (prm_.boundaryForces) force_.assign(n, Vec::Zero());
-    if (!(nu > 0.0)) {
-        for (std::size_t i = 0; i < n; ++i) acc_[i] = prm_.gravity;
-        return;
-    }
-    const double mass = prm_.density * std::pow(prm_.spacing, kDim);
-    laplacians(pl_, p_.pos.data(), p_.vel.data(), fluid_.data(), ref_, re_, pairSum_, vecSums_,
-               [&](std::uint32_t i, const Vec& lap) {
-                   if (fluid_[i])
-                       acc_[i] = prm_.gravity + nu * lap;
-                   else if (prm_.boundaryForces)
-                       force_[i] = mass * nu * lap;
-               });
-}
-
-// Step 1b: u* = u^n + dt a, r* = r^n + dt u*. Returns the largest |dt u*| and,
-// in the same pass, the largest displacement since the last search.
-Solver::Moves Solver::predict() {
-    const std::size_t n = p_.size();
-    const double dt = prm_.dt;
-    double maxMove = 0.0, maxShift2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : maxMove, maxShift2)
-    for (std::size_t i = 0; i < n; ++i) {
+    moveMax_.assign(static_cast<std::size_t>(threadCount()), MoveMax{});
+    // The largest |u*|^2 and squared displacement since the search go to the
+    // calling thread's slot.
+    auto advance = [&](std::uint32_t i, const Vec& acc, int thread) {
+        MoveMax& m = moveMax_[static_cast<std::size_t>(thread)];
         const Kind k = p_.kind[i];
-        if (integrates(k)) p_.vel[i] += dt * acc_[i];
+        if (integrates(k)) p_.vel[i] += dt * acc;
         if (integrates(k) || k == Kind::Inflow) {
             p_.pos[i] += dt * p_.vel[i];
-            maxMove = std::max(maxMove, dt * p_.vel[i].norm());
+            m.speed2 = std::max(m.speed2, p_.vel[i].squaredNorm());
         }
-        maxShift2 = std::max(maxShift2, (p_.pos[i] - built_.pos[i]).squaredNorm());
+        m.shift2 = std::max(m.shift2, (p_.pos[i] - built_.pos[i]).squaredNorm());
+    };
+    if (nu > 0.0) {
+        const double mass = prm_.density * std::pow(prm_.spacing, kDim);
+        laplacians(pl_, p_.pos.data(), p_.vel.data(), fluid_.data(), ref_, re_, pairSum_, vecSums_,
+                   [&](std::uint32_t i, const Vec& lap, int thread) {
+                       if (!fluid_[i] && prm_.boundaryForces) force_[i] = mass * nu * lap;
+                       advance(i, prm_.gravity + nu * lap, thread);
+                   });
+    } else {
+#pragma omp parallel
+        {
+            const int thread = threadIndex();
+#pragma omp for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) advance(static_cast<std::uint32_t>(i), prm_.gravity, thread);
+        }
     }
-    return {maxMove, std::sqrt(maxShift2)};
+    MoveMax all;
+    for (const MoveMax& m : moveMax_) {
+        all.speed2 = std::max(all.speed2, m.speed2);
+        all.shift2 = std::max(all.shift2, m.shift2);
+    }
+    // A square root per step, not per particle: the same value.
+    return {dt * std::sqrt(all.speed2), std::sqrt(all.shift2)};
 }
 
 // Step 2: number density and pressure at r* (paper eqs. 8-10), for the
@@ -169,8 +185,7 @@ void Solver::pressureGradientAndCorrect() {
 void Solver::step() {
     force_.clear();  // refilled below when asked, so a search after the prediction reorders only this step's viscous part
     if (!pairsStillValid()) buildLists();
-    viscosityAndGravity();
-    const Moves moves = predict();
+    const Moves moves = viscosityAndPredict();
     lastMaxMove_ = moves.step;
     // The density needs every pair within r_e at r*: past half the skin, search again there.
     if (2.0 * moves.sinceSearch > prm_.skin * re_) buildLists();

@@ -90,15 +90,13 @@ public:
 
 private:
     void buildLists();
-    double maxDisplacementSinceSearch() const;
     bool sameParticlesAsSearch() const;
     bool pairsStillValid() const;
-    void viscosityAndGravity();
     struct Moves {
         double step;         // largest |dt u*| of this prediction
         double sinceSearch;  // largest distance from the position at the last search
     };
-    Moves predict();
+    Moves viscosityAndPredict();
     void densityAndPressure();
     void pressureGradientAndCorrect();
     std::optional<Fault> wallPenetration() const;
@@ -118,6 +116,7 @@ private:
     static constexpr double kMaxMoveFraction = 0.5;
     Grid grid_;
     CellList cells_;
+    Particles sortSpare_;  // the fields' other buffers for the sort by cell
     PairList pl_;  // radius r_e (1 + skin), built where built_ says
     struct Built {
         std::vector<Vec> pos;
@@ -129,7 +128,10 @@ private:
     std::vector<std::uint8_t> wet_;
     std::vector<double> density_;
     std::vector<double> gradFactor_;
-    std::vector<Vec> acc_;
+    struct alignas(64) MoveMax {  // one per thread, a cache line each
+        double speed2 = 0.0, shift2 = 0.0;
+    };
+    std::vector<MoveMax> moveMax_;
     std::vector<Vec> pairSum_;  // per-particle sums of the pair terms of the current operator
     std::vector<Vec> delta_;    // stability aids' velocity or position changes
     std::vector<Vec> force_;
