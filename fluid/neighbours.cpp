@@ -23,10 +23,11 @@ std::uint32_t CellList::cellIndex(const IVec& c) const {
 }
 
 // A counting sort in one parallel region: each thread counts the particles
-// of its contiguous share per cell, the counts become each thread's starting
-// slot in each cell, and each thread places its share. Within a cell the
-// particles stay in index order (thread 0's share holds the lowest indices),
-// as a serial sort would leave them: the same order at any thread count.
+// of its contiguous share per cell; each thread turns the counts of its range
+// of cells into every thread's first slot in those cells, counted from the
+// range's start; each thread places its share. Within a cell the particles
+// stay in index order (thread 0's share holds the lowest indices), as a
+// serial sort would leave them: the same order at any thread count.
 void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
     grid = g;
     const std::size_t nCells = static_cast<std::size_t>(g.cells.prod());
@@ -36,30 +37,38 @@ void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
     sorted.resize(n);
     cellStart.resize(nCells + 1);
     slots_.resize(nCells * static_cast<std::size_t>(maxThreads));
-    shareTotal_.resize(static_cast<std::size_t>(maxThreads));
+    rangeBase_.resize(static_cast<std::size_t>(maxThreads) + 1);
 #pragma omp parallel num_threads(maxThreads)
     {
         const auto nt = static_cast<std::size_t>(teamSize()), t = static_cast<std::size_t>(threadIndex());
         const std::size_t pb = n * t / nt, pe = n * (t + 1) / nt;
-        const std::size_t cb = nCells * t / nt, ce = nCells * (t + 1) / nt;
+        const auto rangeOf = [&](std::size_t u) { return nCells * u / nt; };  // first cell of thread u's range
         std::uint32_t* mine = slots_.data() + t * nCells;
         std::fill(mine, mine + nCells, 0u);
         for (std::size_t i = pb; i < pe; ++i) ++mine[cellOf[i] = cellIndex(cellCoord(pos[i]))];
 #pragma omp barrier
-        std::uint32_t total = 0;  // particles in this thread's range of cells
-        for (std::size_t c = cb; c < ce; ++c)
-            for (std::size_t u = 0; u < nt; ++u) total += slots_[u * nCells + c];
-        shareTotal_[t] = total;
-#pragma omp barrier
         std::uint32_t run = 0;
-        for (std::size_t u = 0; u < t; ++u) run += shareTotal_[u];
-        for (std::size_t c = cb; c < ce; ++c) {
+        for (std::size_t c = rangeOf(t); c < rangeOf(t + 1); ++c) {
             cellStart[c] = run;
             for (std::size_t u = 0; u < nt; ++u) run += std::exchange(slots_[u * nCells + c], run);
         }
-        if (t + 1 == nt) cellStart[nCells] = static_cast<std::uint32_t>(n);
+        rangeBase_[t + 1] = run;
 #pragma omp barrier
-        for (std::size_t i = pb; i < pe; ++i) sorted[mine[cellOf[i]]++] = static_cast<std::uint32_t>(i);
+        std::uint32_t own = 0;  // absolute first slot of this thread's range
+        for (std::size_t u = 0; u < t; ++u) own += rangeBase_[u + 1];
+        if (own != 0)
+            for (std::size_t c = rangeOf(t); c < rangeOf(t + 1); ++c) cellStart[c] += own;
+        if (t + 1 == nt) cellStart[nCells] = static_cast<std::uint32_t>(n);
+        // The range o holding the particle's cell, its cells [lo, hi) and first
+        // slot: the share is nearly sorted by cell, so o seldom moves.
+        std::size_t o = 0, lo = 0, hi = rangeOf(1);
+        std::uint32_t first = 0;
+        for (std::size_t i = pb; i < pe; ++i) {
+            const std::uint32_t c = cellOf[i];
+            while (c >= hi) first += rangeBase_[++o], lo = hi, hi = rangeOf(o + 1);
+            while (c < lo) first -= rangeBase_[o--], hi = lo, lo = rangeOf(o);
+            sorted[first + mine[c]++] = static_cast<std::uint32_t>(i);
+        }
     }
 }
 

@@ -27,8 +27,8 @@ struct CellList {
     IVec cellCoord(const Vec& p) const;
 
 private:
-    std::vector<std::uint32_t> slots_;       // per thread and cell: count, then next slot
-    std::vector<std::uint32_t> shareTotal_;  // per thread: particles in its range of cells
+    std::vector<std::uint32_t> slots_;      // per thread and cell: count, then next slot
+    std::vector<std::uint32_t> rangeBase_;  // per thread + 1: particles in its range of cells
 };
 
 // Every pair {i, j} closer than the search radius once, in the row of the

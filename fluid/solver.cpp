@@ -47,6 +47,9 @@ void Solver::buildLists() {
     wet_.resize(nCells);
     needs_.resize(n);
     fluid_.resize(n);
+    built_.pos.resize(n);
+    built_.id.resize(n);
+    built_.kind.resize(n);
 #pragma omp parallel
     {
 #pragma omp for schedule(static)
@@ -64,12 +67,12 @@ void Solver::buildLists() {
             }
             needs_[i] = need ? 1 : 0;
             fluid_[i] = integrates(k) ? 1 : 0;
+            built_.pos[i] = p_.pos[i];  // where, and which, the particles are at this search
+            built_.id[i] = p_.id[i];
+            built_.kind[i] = k;
         }
     }
     buildPairs(cells_, p_.pos, needs_, grid_.cell, pl_);
-    built_.pos = p_.pos;  // assigned field by field: the storage is reused
-    built_.id = p_.id;
-    built_.kind = p_.kind;
     ++rebuilds_;
 }
 
