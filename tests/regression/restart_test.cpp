@@ -86,8 +86,13 @@ TEST(Restart, SigintThenResumeEqualsUninterrupted) {
     small.back() = "diagnostics.average_window=0.9";
     const RunResult whole = runInto(a, "drop_jet.toml", small, 1.0);
     ASSERT_EQ(whole.status, "ok");
-    std::thread killer([] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // The signal follows the first checkpoint (t = 0.2 s), not a wall-clock
+    // delay, whose simulated time depends on the machine's load (the test
+    // failed under ctest -j2 with a 300 ms delay).
+    std::thread killer([&b] {
+        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+        while (!std::filesystem::exists(checkpointPath(b)) && std::chrono::steady_clock::now() < giveUp)
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
         std::raise(SIGINT);
     });
     const RunResult stopped = runInto(b, "drop_jet.toml", small, 1.0);
