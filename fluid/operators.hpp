@@ -13,7 +13,8 @@
 namespace emps {
 
 // The operators' last argument, finish(i, value), runs once per particle with
-// its value, inside the operator's parallel region (pair_sums.hpp).
+// its value, inside the operator's parallel region (pair_sums.hpp). The
+// arrays that a finish may write (positions, velocities) are not __restrict.
 // n_i = sum_j w(|r_j - r_i|). Also stores, for each pair s,
 // gradFactor[s] = w_grad(|r_ij|) / |r_ij|^2 (0 beyond r_e), which the pressure
 // gradient at the same positions reuses instead of a second square root.
@@ -35,7 +36,7 @@ void numberDensities(const PairList& pl, const Vec* __restrict pos, double re, s
 // with gradFactor from numberDensities at the same positions, summed over the
 // pairs with at least one active particle (the others' totals are not used).
 template <class G = NoFinish>
-void pressureGradients(const PairList& pl, const Vec* __restrict pos, const double* __restrict P,
+void pressureGradients(const PairList& pl, const Vec* pos, const double* __restrict P,
                        const double* __restrict gradFactor, const std::uint8_t* __restrict active,
                        const Reference& ref, std::vector<Vec>& grad, PairSums<Vec>& sums, G finish = {}) {
     const double c = kDim / ref.n0Grad;
@@ -50,7 +51,7 @@ void pressureGradients(const PairList& pl, const Vec* __restrict pos, const doub
 // <lap u>_i = 2 dim / (lambda0 n0) sum_j (u_j - u_i) w(|r_j - r_i|), over the
 // pairs with at least one active particle.
 template <class G = NoFinish>
-void laplacians(const PairList& pl, const Vec* __restrict pos, const Vec* __restrict u,
+void laplacians(const PairList& pl, const Vec* pos, const Vec* u,
                 const std::uint8_t* __restrict active, const Reference& ref, double re, std::vector<Vec>& lap,
                 PairSums<Vec>& sums, G finish = {}) {
     const double c = 2.0 * kDim / (ref.lambda0 * ref.n0);

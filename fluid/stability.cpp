@@ -22,8 +22,8 @@ bool isFluid(Kind k) { return k == Kind::Fluid; }
 void Solver::collide() {
     const double lim = prm_.aids.collisionDistance * prm_.spacing, lim2 = lim * lim;
     const double e = prm_.aids.collisionRestitution, dt = prm_.dt;
-    const Vec* __restrict pos = p_.pos.data();
-    const Vec* __restrict vel = p_.vel.data();
+    const Vec* pos = p_.pos.data();
+    const Vec* vel = p_.vel.data();
     const Kind* __restrict kind = p_.kind.data();
     vecSums_.run(pl_, delta_, Vec::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& di, Vec& dj) {
         const Kind ki = kind[i], kj = kind[j];
@@ -62,7 +62,7 @@ void Solver::shift() {
     const double re2 = re_ * re_, nSurface = prm_.aids.surfaceThreshold * ref_.n0;
     // Per particle: sum of pair distances, number of pairs, sum of (r_i - r_j) / r_ij^3.
     using Sums = ShiftSums;
-    const Vec* __restrict pos = p_.pos.data();
+    const Vec* pos = p_.pos.data();
     const std::uint8_t* __restrict fluid = fluid_.data();
     shiftSums_.run(pl_, shiftTotals_, Sums::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t, Sums& si, Sums& sj) {
         if (!(fluid[i] | fluid[j])) return;
