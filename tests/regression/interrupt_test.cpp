@@ -8,6 +8,7 @@
 #include <hdf5.h>
 #include <thread>
 
+#include "app/checkpoint.hpp"
 #include "support.hpp"
 
 using namespace emps;
@@ -15,13 +16,17 @@ using namespace emps;
 TEST(Interrupt, SigintLeavesReadableOutput) {
     const std::string dir = (std::filesystem::temp_directory_path() / "emps_interrupt_test").string();
     std::filesystem::remove_all(dir);
-    // The shipped dam break takes ~5 s of wall time here; the signal comes after 0.5 s.
-    Scene scene = buildScene(loadCaseTable(cases_test::casePath("dam_break.toml")));
+    // The shipped dam break (to t = 0.3 s); the signal follows its first
+    // checkpoint (t = 0.05 s), not a wall-clock delay: a fast enough machine
+    // would finish the run before any fixed delay.
+    Scene scene = buildScene(loadCaseTable(cases_test::casePath("dam_break.toml"), {"time.checkpoint_interval=0.05"}));
     RunOptions opt;
     opt.outDir = dir;
     opt.progress = false;
-    std::thread killer([] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::thread killer([&dir] {
+        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+        while (!std::filesystem::exists(checkpointPath(dir)) && std::chrono::steady_clock::now() < giveUp)
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
         std::raise(SIGINT);
     });
     const RunResult r = runScene(scene, opt);
