@@ -36,7 +36,6 @@ struct PairKernel {
         return inside * (re / r + r * invRe - 2.0);
     }
 };
-inline PairWeights pairWeights(double r2, double re) { return PairKernel(re).both(r2); }
 
 // Clamped equation of state, paper eqs. (9)-(10):
 //   rho = rho0 n / n0,  P = c^2 (rho - rho0) if rho > rho0, else 0.

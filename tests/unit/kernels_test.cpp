@@ -44,9 +44,11 @@ TEST(Eos, ClampsBelowReference) {
 
 TEST(Weights, PairWeightsAgreeWithFormulas) {
     const double re = 0.0105;
+    const PairKernel k(re);
     for (double r : {0.001, 0.005, 0.0071, 0.01, 0.0104999, 0.0105, 0.02}) {
-        const PairWeights pw = pairWeights(r * r, re);
+        const PairWeights pw = k.both(r * r);
         EXPECT_NEAR(pw.w, weight(r, re), 1e-12 * (1 + weight(r, re)));
+        EXPECT_NEAR(k.w(r * r), weight(r, re), 1e-12 * (1 + weight(r, re)));
         EXPECT_NEAR(pw.gradOverR2, weightGrad(r, re) / (r * r), 1e-9 * (1 + weightGrad(r, re) / (r * r)));
     }
 }
