@@ -7,11 +7,13 @@
 
 namespace emps {
 
-IVec CellList::cellCoord(const Vec& p) const {
+// On the lattice of the full grid: a particle's cell coordinates less the
+// box's offset are the same integers whatever the box is.
+IVec CellList::fullCoord(const Vec& p) const {
     IVec c;
     for (int a = 0; a < kDim; ++a) {
-        const int k = static_cast<int>(std::floor((p[a] - grid.origin[a]) / grid.cell));
-        c[a] = std::clamp(k, 0, grid.cells[a] - 1);
+        const int k = static_cast<int>(std::floor((p[a] - full_.origin[a]) / full_.cell));
+        c[a] = std::clamp(k, 0, full_.cells[a] - 1);
     }
     return c;
 }
@@ -22,30 +24,58 @@ std::uint32_t CellList::cellIndex(const IVec& c) const {
     return idx;
 }
 
-// A counting sort in one parallel region: each thread counts the particles
-// of its contiguous share per cell; each thread turns the counts of its range
-// of cells into every thread's first slot in those cells, counted from the
+// A counting sort in one parallel region: each thread finds the cells of its
+// contiguous share of particles; the cells in use are those of the box that
+// holds every particle (a scene's domain has empty headroom for splash, and a
+// pass over empty cells costs as much as one over particles); each thread
+// counts its share per cell; each thread turns the counts of its range of
+// cells into every thread's first slot in those cells, counted from the
 // range's start; each thread places its share. Within a cell the particles
 // stay in index order (thread 0's share holds the lowest indices), as a
-// serial sort would leave them: the same order at any thread count.
+// serial sort would leave them: the same order at any thread count. Cells
+// are ordered by their coordinates, last axis first, in the box as in the
+// full grid, so the box changes no order and no pair.
 void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
-    grid = g;
-    const std::size_t nCells = static_cast<std::size_t>(g.cells.prod());
+    full_ = g;
     const std::size_t n = pos.size();
     const int maxThreads = threadCount();
-    cellOf.resize(n);
+    coord_.resize(n);
+    coord.resize(n);
+    cellOf_.resize(n);
     sorted.resize(n);
-    cellStart.resize(nCells + 1);
-    slots_.resize(nCells * static_cast<std::size_t>(maxThreads));
     rangeBase_.resize(static_cast<std::size_t>(maxThreads) + 1);
+    bounds_.resize(static_cast<std::size_t>(maxThreads));
+    std::size_t nCells = 0;
 #pragma omp parallel num_threads(maxThreads)
     {
         const auto nt = static_cast<std::size_t>(teamSize()), t = static_cast<std::size_t>(threadIndex());
         const std::size_t pb = n * t / nt, pe = n * (t + 1) / nt;
+        IVec from = (g.cells.array() - 1).matrix(), to = IVec::Zero();  // empty
+        for (std::size_t i = pb; i < pe; ++i) {
+            const IVec c = coord_[i] = fullCoord(pos[i]);
+            from = from.cwiseMin(c);
+            to = to.cwiseMax(c);
+        }
+        bounds_[t] = {from, to};  // once: the threads' entries share a cache line
+#pragma omp barrier
+#pragma omp single
+        {
+            Bounds all = bounds_[0];
+            for (std::size_t u = 1; u < nt; ++u) all = {all.lo.cwiseMin(bounds_[u].lo), all.hi.cwiseMax(bounds_[u].hi)};
+            all.hi = all.hi.cwiseMax(all.lo);  // no particles: one cell
+            offset_ = all.lo;
+            grid = {g.origin + g.cell * offset_.cast<double>(), g.cell, ((all.hi - all.lo).array() + 1).matrix()};
+            nCells = static_cast<std::size_t>(grid.cells.prod());
+            cellStart.resize(nCells + 1);
+            slots_.resize(nCells * nt);
+        }
         const auto rangeOf = [&](std::size_t u) { return nCells * u / nt; };  // first cell of thread u's range
         std::uint32_t* mine = slots_.data() + t * nCells;
         std::fill(mine, mine + nCells, 0u);
-        for (std::size_t i = pb; i < pe; ++i) ++mine[cellOf[i] = cellIndex(cellCoord(pos[i]))];
+        for (std::size_t i = pb; i < pe; ++i) {
+            coord_[i] -= offset_;
+            ++mine[cellOf_[i] = cellIndex(coord_[i])];
+        }
 #pragma omp barrier
         std::uint32_t run = 0;
         for (std::size_t c = rangeOf(t); c < rangeOf(t + 1); ++c) {
@@ -64,22 +94,14 @@ void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
         std::size_t o = 0, lo = 0, hi = rangeOf(1);
         std::uint32_t first = 0;
         for (std::size_t i = pb; i < pe; ++i) {
-            const std::uint32_t c = cellOf[i];
+            const std::uint32_t c = cellOf_[i];
             while (c >= hi) first += rangeBase_[++o], lo = hi, hi = rangeOf(o + 1);
             while (c < lo) first -= rangeBase_[o--], hi = lo, lo = rangeOf(o);
-            sorted[first + mine[c]++] = static_cast<std::uint32_t>(i);
+            const std::uint32_t slot = first + mine[c]++;
+            sorted[slot] = static_cast<std::uint32_t>(i);
+            coord[slot] = coord_[i];
         }
     }
-}
-
-void CellList::adoptSortedOrder() {
-    const std::size_t nCells = cellStart.size() - 1;
-#pragma omp parallel for schedule(static)
-    for (std::size_t c = 0; c < nCells; ++c)
-        for (std::uint32_t s = cellStart[c]; s < cellStart[c + 1]; ++s) {
-            cellOf[s] = static_cast<std::uint32_t>(c);
-            sorted[s] = s;
-        }
 }
 
 namespace {
@@ -128,13 +150,15 @@ void cutBlocks(PairList& out) {
     }
 }
 
-// Inside a parallel region: the index past the farthest partner of each block.
-void findReach(PairList& out) {
-#pragma omp for schedule(static)
+// Inside a parallel region: the index past the farthest partner of each
+// block. A row's partners ascend (its runs are cells in ascending order), so
+// its last is its farthest.
+void findReach(PairList& out, const std::vector<std::uint32_t>& index) {
+#pragma omp for schedule(static) nowait
     for (std::size_t b = 0; b < out.blocks(); ++b) {
         std::uint32_t r = out.blockStart[b + 1];
-        for (std::uint32_t s = out.offset[out.blockStart[b]]; s < out.offset[out.blockStart[b + 1]]; ++s)
-            r = std::max(r, out.index[s] + 1);
+        for (std::uint32_t i = out.blockStart[b]; i < out.blockStart[b + 1]; ++i)
+            if (out.offset[i + 1] > out.offset[i]) r = std::max(r, index[out.offset[i + 1] - 1] + 1);
         out.reach[b] = r;
     }
 }
@@ -179,7 +203,7 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
             const Vec pi = pos[i];
             const auto ui = static_cast<std::uint32_t>(i);
             const bool needI = needs[i] != 0;
-            forEachRunAhead(cells, ui, cells.cellCoord(pi), needI ? nullptr : wanted.data(), [&](std::uint32_t first, std::uint32_t last) {
+            forEachRunAhead(cells, ui, cells.coord[i], needI ? nullptr : wanted.data(), [&](std::uint32_t first, std::uint32_t last) {
                 if (last <= first) return;
                 // Room for every candidate, then a branch-free append: a hit
                 // rate near 1/3 would mispredict a branch half the time.
@@ -207,14 +231,21 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
             local[0].resize(out.offset[n]);  // thread 0's rows are already in place
             cutBlocks(out);
         }
-        if (t > 0)
-            std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used),
-                      local[0].begin() + static_cast<std::ptrdiff_t>(out.offset[begin]));
+        // The other threads' rows, copied by all threads in equal parts.
+        const std::size_t from = out.rowsOfThread[0], all = out.offset[n];
+        const std::size_t lo = from + (all - from) * t / nt, hi = from + (all - from) * (t + 1) / nt;
+        for (std::size_t u = 1; u < nt; ++u) {
+            const std::size_t at = out.offset[n * u / nt];  // where thread u's rows go
+            const std::size_t a = std::max(lo, at), b = std::min(hi, at + out.rowsOfThread[u]);
+            if (a < b)
+                std::copy(local[u].begin() + static_cast<std::ptrdiff_t>(a - at),
+                          local[u].begin() + static_cast<std::ptrdiff_t>(b - at),
+                          local[0].begin() + static_cast<std::ptrdiff_t>(a));
+        }
 #pragma omp barrier
-#pragma omp single
-        std::swap(out.index, local[0]);
-        findReach(out);
+        findReach(out, local[0]);
     }
+    std::swap(out.index, local[0]);
 }
 
 }  // namespace emps

@@ -13,20 +13,28 @@ struct Grid {
     IVec cells;   // number of cells per axis
 };
 
-// Particles binned by cell (counting sort): cellStart has one entry per cell + 1.
+// Particles binned by cell (counting sort) on the cells of g that the
+// smallest box of cells holding every particle covers: `grid` is that box,
+// cellStart has one entry per cell of it + 1.
 struct CellList {
     Grid grid;
     std::vector<std::uint32_t> cellStart;
     std::vector<std::uint32_t> sorted;  // particle indices, cell by cell
-    std::vector<std::uint32_t> cellOf;  // cell of each particle
+    std::vector<IVec> coord;            // cell coordinates of particle sorted[s] at s
 
     void build(const Grid& g, const std::vector<Vec>& pos);
-    // After the particles were permuted by `sorted`: the same cells, identity order.
-    void adoptSortedOrder();
     std::uint32_t cellIndex(const IVec& c) const;
-    IVec cellCoord(const Vec& p) const;
 
 private:
+    IVec fullCoord(const Vec& p) const;
+    Grid full_;
+    IVec offset_ = IVec::Zero();  // coordinates in g of the box's first cell
+    struct Bounds {
+        IVec lo, hi;
+    };
+    std::vector<Bounds> bounds_;            // per thread
+    std::vector<IVec> coord_;               // per particle, in g, then in the box
+    std::vector<std::uint32_t> cellOf_;     // per particle
     std::vector<std::uint32_t> slots_;      // per thread and cell: count, then next slot
     std::vector<std::uint32_t> rangeBase_;  // per thread + 1: particles in its range of cells
 };
@@ -51,8 +59,8 @@ struct PairList {
     std::vector<std::uint8_t> wantedCells;
 };
 
-// Needs the particles sorted by cell (cells.sorted the identity, as after
-// adoptSortedOrder): the partners of i are then the particles after i in its
+// Needs the particles in the order cells.sorted gives (permuted after build):
+// the partners of i are then the particles after i in its
 // own cell and in the cells after it, and the search looks only there.
 void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
                 double radius, PairList& out);

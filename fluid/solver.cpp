@@ -40,7 +40,6 @@ void Solver::buildLists() {
         for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = force_[cells_.sorted[k]];
         force_.swap(forceOrder_);
     }
-    cells_.adoptSortedOrder();
     // Wall and block particles with no moving fluid in the adjacent cells are
     // out of reach of every fluid particle this step: they get no pairs.
     const std::size_t nCells = cells_.cellStart.size() - 1;
@@ -60,8 +59,8 @@ void Solver::buildLists() {
             const Kind k = p_.kind[i];
             bool need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
             if (!need && (k == Kind::Wall || k == Kind::Block)) {
-                const IVec c = cells_.cellCoord(p_.pos[i]);
-                forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(grid_.cells.array() - 1).matrix(),
+                const IVec& c = cells_.coord[i];
+                forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(cells_.grid.cells.array() - 1).matrix(),
                              [&](const IVec& q) { need = need || wet_[cells_.cellIndex(q)]; });
                 if (!need) p_.pressure[i] = p_.numberDensity[i] = 0.0;
             }

@@ -27,7 +27,6 @@ TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
     for (std::uint32_t k : cl.sorted) p2.push_back(pos[k]), n2.push_back(needs[k]);
     pos = p2;
     needs = n2;
-    cl.adoptSortedOrder();
     PairList pl;
     buildPairs(cl, pos, needs, radius, pl);
     ASSERT_EQ(pl.rows(), n);
@@ -38,7 +37,8 @@ TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
             if ((needs[i] || needs[j]) && (pos[j] - pos[i]).norm() < radius)
                 brute.push_back(static_cast<std::uint32_t>(j));
         std::vector<std::uint32_t> got(pl.index.begin() + pl.offset[i], pl.index.begin() + pl.offset[i + 1]);
-        std::sort(got.begin(), got.end());
+        // Ascending as found: the blocks' reach is read off the rows' last entries.
+        ASSERT_TRUE(std::is_sorted(got.begin(), got.end())) << "row " << i;
         ASSERT_EQ(got, brute) << "row " << i;
         pairs += got.size();
     }
@@ -46,7 +46,10 @@ TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
     ASSERT_GT(pl.blocks(), 1u);
     EXPECT_EQ(pl.blockStart.front(), 0u);
     EXPECT_EQ(pl.blockStart.back(), n);
-    for (std::size_t b = 0; b < pl.blocks(); ++b)
+    for (std::size_t b = 0; b < pl.blocks(); ++b) {
+        std::uint32_t reach = pl.blockStart[b + 1];  // past the block's farthest partner, at least its end
         for (std::uint32_t s = pl.offset[pl.blockStart[b]]; s < pl.offset[pl.blockStart[b + 1]]; ++s)
-            ASSERT_LT(pl.index[s], pl.reach[b]) << "block " << b;
+            reach = std::max(reach, pl.index[s] + 1);
+        EXPECT_EQ(pl.reach[b], reach) << "block " << b;
+    }
 }

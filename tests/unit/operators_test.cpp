@@ -31,7 +31,6 @@ Lattice makeLattice(double d, double re, int m) {
     std::vector<Vec> sorted;  // the pair search wants the particles in cell order
     for (std::uint32_t k : cl.sorted) sorted.push_back(L.pos[k]);
     L.pos = sorted;
-    cl.adoptSortedOrder();
     for (std::size_t k = 0; k < L.pos.size(); ++k)
         if (L.pos[k].norm() < 1e-3 * d) L.centre = k;
     L.all.assign(L.pos.size(), 1);
