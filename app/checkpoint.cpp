@@ -62,6 +62,7 @@ void writeCheckpoint(const std::string& dir, const Checkpoint& c) {
     h5::write(f, "body", H5T_NATIVE_INT32, p.body.data(), n, 1);
     if (c.searchPositions.size() == n)
         h5::write(f, "search_position", H5T_NATIVE_DOUBLE, c.searchPositions.data(), n, kDim);
+    if (c.searchNeeds.size() == n) h5::write(f, "search_needs", H5T_NATIVE_UINT8, c.searchNeeds.data(), n, 1);
     h5::attrDoubles(f, "time", {c.time});
     nlohmann::json head = c.state;
     head["steps"] = c.steps;
@@ -93,6 +94,8 @@ Checkpoint readCheckpoint(const std::string& dir) {
         h5::read(f, "state_cbor", H5T_NATIVE_UINT8, bytes);
         if (H5Lexists(f, "search_position", H5P_DEFAULT) > 0)
             h5::read(f, "search_position", H5T_NATIVE_DOUBLE, c.searchPositions, kDim);
+        if (H5Lexists(f, "search_needs", H5P_DEFAULT) > 0)
+            h5::read(f, "search_needs", H5T_NATIVE_UINT8, c.searchNeeds);
         p.kind.resize(kinds.size());
         for (std::size_t i = 0; i < kinds.size(); ++i) p.kind[i] = static_cast<Kind>(kinds[i]);
         c.state = nlohmann::json::from_cbor(bytes);

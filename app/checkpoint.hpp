@@ -17,6 +17,7 @@ struct Checkpoint {
     long steps = 0;
     nlohmann::json state;  // everything else, by owner ("solver", "channel", "blocks", ...)
     std::vector<Vec> searchPositions;  // the solver's last pair search (Solver::resumePairs)
+    std::vector<std::uint8_t> searchNeeds;
 };
 
 // dir/checkpoint.h5, written to a temporary and renamed over the old one: an

@@ -140,8 +140,8 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     std::unique_ptr<FrameWriter> writer;
     if (resumed) {
         const auto& st = resumed->state;
-        solver.setClock(resumed->time, resumed->steps, st.at("rebuilds").get<long>());
-        solver.resumePairs(resumed->searchPositions);
+        solver.setClock(resumed->time, resumed->steps, st.at("rebuilds").get<long>(), st.value("compactions", 0L));
+        solver.resumePairs({resumed->searchPositions, resumed->searchNeeds});
         if (channel) {
             const auto& c = st.at("channel");
             channel->restore({c.at("shift"), c.at("crest"), c.at("station_depth"), c.at("added"), c.at("removed")});
@@ -159,10 +159,13 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     }
     auto checkpoint = [&] {
         if (opt.outDir.empty()) return;
-        Checkpoint c{solver.particles(), solver.time(), solver.steps(), {}, solver.searchPositions()};
+        Solver::SearchState search = solver.searchState();
+        Checkpoint c{solver.particles(), solver.time(), solver.steps(), {}, std::move(search.positions),
+                     std::move(search.needs)};
         auto& st = c.state;
         st["case"] = caseFingerprint(scene);
         st["rebuilds"] = solver.neighbourRebuilds();
+        st["compactions"] = solver.pairCompactions();
         st["threads"] = threadCount();
         if (channel) {
             const auto s = channel->state();
@@ -248,6 +251,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     j["wall_seconds"] = wall;
     j["particle_steps_per_second"] = wall > 0 ? particleSteps / wall : 0.0;
     j["neighbour_rebuilds"] = solver.neighbourRebuilds();
+    j["pair_list_compactions"] = solver.pairCompactions();
     j["threads"] = threadCount();
     if (channel) {
         j["inflow_particles_added"] = channel->added();

@@ -248,4 +248,25 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
     std::swap(out.index, local[0]);
 }
 
+// Serial: it runs where the open channel removed a few particles, on a list
+// that a search (many passes, many barriers) would otherwise build anew.
+void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
+    const std::size_t rows = pl.rows();
+    std::uint32_t w = 0, row = 0;
+    for (std::size_t k = 0; k < rows; ++k) {
+        const std::uint32_t s0 = pl.offset[k], s1 = pl.offset[k + 1];
+        if (newIndex[k] == kGone) continue;
+        pl.offset[row++] = w;  // row <= k: offset[k + 1] is still unread
+        for (std::uint32_t s = s0; s < s1; ++s) {
+            const std::uint32_t j = newIndex[pl.index[s]];
+            if (j != kGone) pl.index[w++] = j;  // w <= s
+        }
+    }
+    pl.offset[row] = w;
+    pl.offset.resize(row + 1);
+    pl.index.resize(w);
+    cutBlocks(pl);
+    findReach(pl, pl.index);
+}
+
 }  // namespace emps

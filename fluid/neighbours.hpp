@@ -65,4 +65,11 @@ struct PairList {
 void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
                 double radius, PairList& out);
 
+// After particles were removed (newIndex[k] the new index of old particle k,
+// kGone for the removed, the others in their old order): drops the removed
+// particles' rows and pairs and renames the rest. The list is then the one a
+// search at the same positions with the same needs would build.
+inline constexpr std::uint32_t kGone = 0xffffffffu;
+void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex);
+
 }  // namespace emps

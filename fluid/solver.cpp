@@ -28,7 +28,7 @@ Solver::Solver(const FluidParams& params, Particles particles, const Box& domain
         grid_.cells[a] = static_cast<int>(std::ceil((domain_.hi[a] - domain_.lo[a]) / grid_.cell)) + 2;
 }
 
-void Solver::buildLists() {
+void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
     const std::size_t n = p_.size();
     // Sorted by cell at every search: each particle's partners are then a few
     // contiguous runs of memory ahead of it (cache locality; a half-pair search).
@@ -57,13 +57,16 @@ void Solver::buildLists() {
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             const Kind k = p_.kind[i];
+            const bool boundary = k == Kind::Wall || k == Kind::Block;
             bool need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
-            if (!need && (k == Kind::Wall || k == Kind::Block)) {
+            if (givenNeeds) {
+                need = (*givenNeeds)[cells_.sorted[i]] != 0;
+            } else if (!need && boundary) {
                 const IVec& c = cells_.coord[i];
                 forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(cells_.grid.cells.array() - 1).matrix(),
                              [&](const IVec& q) { need = need || wet_[cells_.cellIndex(q)]; });
-                if (!need) p_.pressure[i] = p_.numberDensity[i] = 0.0;
             }
+            if (!need && boundary) p_.pressure[i] = p_.numberDensity[i] = 0.0;
             needs_[i] = need ? 1 : 0;
             fluid_[i] = integrates(k) ? 1 : 0;
             built_.pos[i] = p_.pos[i];  // where, and which, the particles are at this search
@@ -81,30 +84,91 @@ void Solver::buildLists() {
 // with the same kinds (the open channel adds, removes and converts them).
 bool Solver::sameParticlesAsSearch() const { return built_.id == p_.id && built_.kind == p_.kind; }
 
-// Both conditions in one parallel pass (at the start of every step).
-bool Solver::pairsStillValid() const {
+namespace {
+// An inflow particle released into the flow keeps its pairs: both kinds move
+// and need pairs, and only the integration (fluid_) differs.
+bool sameRole(Kind a, Kind b) { return a == b || (moves(a) && moves(b)); }
+}  // namespace
+
+// At the start of every step: the conditions above in one parallel pass. Two
+// changes of the open channel keep the pairs: released inflow particles, and
+// removed particles (outflow), whose pairs are dropped from the list. In the
+// drop jet these were three searches in four.
+bool Solver::reusePairs() {
     const std::size_t n = p_.size();
+    if (n < built_.id.size()) return dropRemoved();
     if (built_.id.size() != n) return false;
-    bool same = true;
+    bool same = true, sameKinds = true;
     double m2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(&& : same) reduction(max : m2)
+#pragma omp parallel for schedule(static) reduction(&& : same, sameKinds) reduction(max : m2)
     for (std::size_t i = 0; i < n; ++i) {
-        same = same && built_.id[i] == p_.id[i] && built_.kind[i] == p_.kind[i];
+        same = same && built_.id[i] == p_.id[i] && sameRole(built_.kind[i], p_.kind[i]);
+        sameKinds = sameKinds && built_.kind[i] == p_.kind[i];
         m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm());
     }
-    return same && 2.0 * std::sqrt(m2) <= prm_.skin * re_;
+    if (!same || 2.0 * std::sqrt(m2) > prm_.skin * re_) return false;
+    if (!sameKinds) adoptKinds();
+    return true;
 }
 
-std::vector<Vec> Solver::searchPositions() const { return sameParticlesAsSearch() ? built_.pos : std::vector<Vec>{}; }
+void Solver::adoptKinds() {
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        built_.kind[i] = p_.kind[i];
+        fluid_[i] = integrates(p_.kind[i]) ? 1 : 0;
+    }
+}
 
-void Solver::resumePairs(const std::vector<Vec>& positions) {
-    if (positions.size() != p_.size()) return;  // none saved, or another particle set: the next step searches
+// The particles are those of the search less some, in the same order: their
+// rows and pairs are dropped (compactPairs), unless a kept particle has
+// changed role or moved past half the skin. Serial: it follows a removal.
+bool Solver::dropRemoved() {
+    const std::size_t n = p_.size(), old = built_.id.size();
+    newIndex_.resize(old);
+    std::size_t i = 0;
+    double m2 = 0.0;
+    for (std::size_t k = 0; k < old; ++k) {
+        if (i < n && p_.id[i] == built_.id[k]) {
+            if (!sameRole(built_.kind[k], p_.kind[i])) return false;
+            m2 = std::max(m2, (p_.pos[i] - built_.pos[k]).squaredNorm());
+            newIndex_[k] = static_cast<std::uint32_t>(i++);
+        } else {
+            newIndex_[k] = kGone;
+        }
+    }
+    if (i != n || 2.0 * std::sqrt(m2) > prm_.skin * re_) return false;
+    for (std::size_t k = 0; k < old; ++k) {
+        const std::uint32_t j = newIndex_[k];
+        if (j == kGone) continue;
+        built_.pos[j] = built_.pos[k];
+        needs_[j] = needs_[k];
+    }
+    built_.pos.resize(n);
+    needs_.resize(n);
+    built_.id = p_.id;
+    built_.kind.resize(n);
+    fluid_.resize(n);
+    adoptKinds();
+    compactPairs(pl_, newIndex_);
+    ++compactions_;
+    return true;
+}
+
+Solver::SearchState Solver::searchState() const {
+    if (!sameParticlesAsSearch()) return {};
+    return {built_.pos, needs_};
+}
+
+void Solver::resumePairs(const SearchState& search) {
+    if (search.positions.size() != p_.size()) return;  // none saved, or another particle set: the next step searches
     // The particles are still in the cell order of those positions, so the
-    // search permutes nothing and finds the pairs that the run had.
-    std::vector<Vec> now = positions;
+    // search permutes nothing and finds the pairs that the run had. The needs
+    // of dry walls are those of the search: the fluid that wetted them may
+    // have left since (a compaction keeps the needs).
+    const bool given = search.needs.size() == p_.size();  // older checkpoints hold none
+    std::vector<Vec> now = search.positions;
     p_.pos.swap(now);
     const long rebuilds = rebuilds_;
-    buildLists();
+    buildLists(given ? &search.needs : nullptr);
     rebuilds_ = rebuilds;
     p_.pos.swap(now);
 }
@@ -186,7 +250,7 @@ void Solver::pressureGradientAndCorrect() {
 
 void Solver::step() {
     force_.clear();  // refilled below when asked, so a search after the prediction reorders only this step's viscous part
-    if (!pairsStillValid()) buildLists();
+    if (!reusePairs()) buildLists();
     const Moves moves = viscosityAndPredict();
     lastMaxMove_ = moves.step;
     // The density needs every pair within r_e at r*: past half the skin, search again there.

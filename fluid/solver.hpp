@@ -73,7 +73,9 @@ public:
     double time() const { return time_; }
     long steps() const { return steps_; }
     // A restart sets the counters that the particles do not carry.
-    void setClock(double time, long steps, long rebuilds = 0) { time_ = time; steps_ = steps; rebuilds_ = rebuilds; }
+    void setClock(double time, long steps, long rebuilds = 0, long compactions = 0) {
+        time_ = time, steps_ = steps, rebuilds_ = rebuilds, compactions_ = compactions;
+    }
     // Fluid forces on the boundary particles are summed only in the steps that
     // ask for them (metrics sample a few steps; coupling asks every step).
     void setBoundaryForces(bool on) { prm_.boundaryForces = on; }
@@ -81,17 +83,26 @@ public:
     // particle during the last step; filled only with params.boundaryForces.
     const std::vector<Vec>& boundaryForce() const { return force_; }
     long neighbourRebuilds() const { return rebuilds_; }
+    // Steps that dropped removed particles from the pairs instead of searching.
+    long pairCompactions() const { return compactions_; }
     // The pairs are reused over steps (Verlet skin). A restart that wants the
     // same pairs as the run it continues saves where the particles were at
-    // the last search and hands that back before the first step.
-    // (Empty when the particles are no longer those of that search.)
-    std::vector<Vec> searchPositions() const;
-    void resumePairs(const std::vector<Vec>& positions);
+    // the last search and which of them needed pairs, and hands that back
+    // before the first step (empty when the particles are no longer those of
+    // that search).
+    struct SearchState {
+        std::vector<Vec> positions;
+        std::vector<std::uint8_t> needs;  // which particles got rows
+    };
+    SearchState searchState() const;
+    void resumePairs(const SearchState& search);
 
 private:
-    void buildLists();
+    void buildLists(const std::vector<std::uint8_t>* givenNeeds = nullptr);
     bool sameParticlesAsSearch() const;
-    bool pairsStillValid() const;
+    bool reusePairs();
+    bool dropRemoved();
+    void adoptKinds();
     struct Moves {
         double step;         // largest |dt u*| of this prediction
         double sinceSearch;  // largest distance from the position at the last search
@@ -112,6 +123,7 @@ private:
     double time_ = 0.0;
     long steps_ = 0;
     long rebuilds_ = 0;
+    long compactions_ = 0;
     double lastMaxMove_ = 0;  // largest |dt u*| of the last step
     static constexpr double kMaxMoveFraction = 0.5;
     Grid grid_;
@@ -124,6 +136,7 @@ private:
         std::vector<Kind> kind;
     } built_;
     std::vector<std::uint8_t> needs_;
+    std::vector<std::uint32_t> newIndex_;  // of each particle of the search after a removal
     std::vector<std::uint8_t> fluid_;  // 1 for the particles that the scheme integrates
     std::vector<std::uint8_t> wet_;
     std::vector<double> density_;

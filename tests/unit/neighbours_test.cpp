@@ -53,3 +53,60 @@ TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
         EXPECT_EQ(pl.reach[b], reach) << "block " << b;
     }
 }
+
+namespace {
+struct Cloud {
+    std::vector<Vec> pos;
+    std::vector<std::uint8_t> needs;
+};
+
+// Sorted by cell, as the solver keeps its particles: the list of a search.
+PairList search(Cloud& c, const Grid& g, double radius, bool sort) {
+    CellList cl;
+    cl.build(g, c.pos);
+    if (sort) {
+        Cloud s;
+        for (std::uint32_t k : cl.sorted) s.pos.push_back(c.pos[k]), s.needs.push_back(c.needs[k]);
+        c = s;
+    } else {
+        for (std::size_t k = 0; k < cl.sorted.size(); ++k) EXPECT_EQ(cl.sorted[k], k) << "not in cell order";
+    }
+    PairList pl;
+    buildPairs(cl, c.pos, c.needs, radius, pl);
+    return pl;
+}
+}  // namespace
+
+// Removing particles and compacting the list gives the list that a search of
+// the remaining particles at the same positions, with the same needs, builds:
+// the same rows, in the same order, cut into the same blocks.
+TEST(Neighbours, CompactionAfterRemovalEqualsSearch) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const std::size_t n = 4000;
+    Cloud all;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec p;
+        for (int a = 0; a < kDim; ++a) p[a] = u(rng);
+        all.pos.push_back(p);
+        all.needs.push_back(u(rng) < 0.7);
+    }
+    const double radius = 0.03;
+    const Grid g{Vec::Constant(-radius), radius, IVec::Constant(static_cast<int>(std::ceil(1.0 / radius)) + 2)};
+    PairList pl = search(all, g, radius, true);
+    std::vector<std::uint32_t> newIndex(n);
+    Cloud kept;
+    for (std::size_t k = 0; k < n; ++k) {
+        // A run of removals and scattered ones, the first and last particles too.
+        const bool gone = k == 0 || k == n - 1 || (k > 1000 && k < 1200) || u(rng) < 0.05;
+        newIndex[k] = gone ? kGone : static_cast<std::uint32_t>(kept.pos.size());
+        if (!gone) kept.pos.push_back(all.pos[k]), kept.needs.push_back(all.needs[k]);
+    }
+    compactPairs(pl, newIndex);
+    const PairList fresh = search(kept, g, radius, false);
+    EXPECT_EQ(pl.offset, fresh.offset);
+    EXPECT_EQ(pl.index, fresh.index);
+    EXPECT_EQ(pl.blockStart, fresh.blockStart);
+    EXPECT_EQ(pl.reach, fresh.reach);
+    EXPECT_GT(pl.index.size(), kept.pos.size());
+}
