@@ -248,25 +248,75 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
     std::swap(out.index, local[0]);
 }
 
-// Serial: it runs where the open channel removed a few particles, on a list
-// that a search (many passes, many barriers) would otherwise build anew.
+// One parallel region, as buildPairs: each thread renames its share of the
+// old rows (thread 0 in place, the others into their buffers) and notes the
+// new rows' lengths; the lengths become offsets; the other threads' rows are
+// copied after thread 0's. Half the time of a search in the drop jet when serial.
 void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
     const std::size_t rows = pl.rows();
-    std::uint32_t w = 0, row = 0;
-    for (std::size_t k = 0; k < rows; ++k) {
-        const std::uint32_t s0 = pl.offset[k], s1 = pl.offset[k + 1];
-        if (newIndex[k] == kGone) continue;
-        pl.offset[row++] = w;  // row <= k: offset[k + 1] is still unread
-        for (std::uint32_t s = s0; s < s1; ++s) {
-            const std::uint32_t j = newIndex[pl.index[s]];
-            if (j != kGone) pl.index[w++] = j;  // w <= s
+    std::uint32_t kept = 0;  // rows after the compaction
+    for (std::size_t k = rows; k-- > 0;)
+        if (newIndex[k] != kGone) {
+            kept = newIndex[k] + 1;
+            break;
         }
+    const int maxThreads = threadCount();
+    auto& local = pl.scratch;
+    local.resize(static_cast<std::size_t>(maxThreads));
+    pl.rowsOfThread.resize(static_cast<std::size_t>(maxThreads));
+    std::vector<std::uint32_t> firstRow(static_cast<std::size_t>(maxThreads) + 1, kept);
+    auto& next = pl.spareOffset;
+    next.resize(kept + 1);
+    next[0] = 0;
+#pragma omp parallel num_threads(maxThreads)
+    {
+        const auto nt = static_cast<std::size_t>(teamSize()), t = static_cast<std::size_t>(threadIndex());
+        const std::size_t begin = rows * t / nt, end = rows * (t + 1) / nt;
+        if (t > 0 && local[t].size() < pl.offset[end] - pl.offset[begin]) local[t].resize(pl.offset[end] - pl.offset[begin]);
+        std::uint32_t* dst = t == 0 ? pl.index.data() : local[t].data();  // in place: thread 0 writes behind what it reads
+        std::size_t w = 0;
+        bool first = true;
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::uint32_t r = newIndex[k];
+            if (r == kGone) continue;
+            if (first) firstRow[t] = r, first = false;
+            const std::size_t before = w;
+            for (std::uint32_t s = pl.offset[k]; s < pl.offset[k + 1]; ++s) {
+                const std::uint32_t j = newIndex[pl.index[s]];
+                dst[w] = j;
+                w += j != kGone;
+            }
+            next[r + 1] = static_cast<std::uint32_t>(w - before);
+        }
+        pl.rowsOfThread[t] = w;
+#pragma omp barrier
+        std::uint32_t run = 0;
+        for (std::size_t u = 0; u < t; ++u) run += static_cast<std::uint32_t>(pl.rowsOfThread[u]);
+        std::uint32_t lastRow = kept;  // past this thread's new rows: the next thread's first, or the end
+        for (std::size_t u = t + 1; u < nt && lastRow == kept; ++u) lastRow = firstRow[u];
+        if (!first)
+            for (std::uint32_t r = firstRow[t]; r < lastRow; ++r) next[r + 1] = run += next[r + 1];
+#pragma omp barrier
+#pragma omp single
+        {
+            pl.index.resize(next[kept]);
+            std::swap(pl.offset, next);
+            cutBlocks(pl);
+        }
+        const std::size_t from = pl.rowsOfThread[0], all = pl.offset[kept];
+        const std::size_t lo = from + (all - from) * t / nt, hi = from + (all - from) * (t + 1) / nt;
+        std::size_t at = from;  // where thread u's rows go
+        for (std::size_t u = 1; u < nt; ++u) {
+            const std::size_t a = std::max(lo, at), b = std::min(hi, at + pl.rowsOfThread[u]);
+            if (a < b)
+                std::copy(local[u].begin() + static_cast<std::ptrdiff_t>(a - at),
+                          local[u].begin() + static_cast<std::ptrdiff_t>(b - at),
+                          pl.index.begin() + static_cast<std::ptrdiff_t>(a));
+            at += pl.rowsOfThread[u];
+        }
+#pragma omp barrier
+        findReach(pl, pl.index);
     }
-    pl.offset[row] = w;
-    pl.offset.resize(row + 1);
-    pl.index.resize(w);
-    cutBlocks(pl);
-    findReach(pl, pl.index);
 }
 
 }  // namespace emps

@@ -56,6 +56,7 @@ struct PairList {
     std::size_t blocks() const { return reach.size(); }
     std::vector<std::vector<std::uint32_t>> scratch;  // one buffer per thread, kept warm
     std::vector<std::size_t> rowsOfThread;
+    std::vector<std::uint32_t> spareOffset;
     std::vector<std::uint8_t> wantedCells;
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -92,11 +93,11 @@ bool sameRole(Kind a, Kind b) { return a == b || (moves(a) && moves(b)); }
 
 // At the start of every step: the conditions above in one parallel pass. Two
 // changes of the open channel keep the pairs: released inflow particles, and
-// removed particles (outflow), whose pairs are dropped from the list. In the
-// drop jet these were three searches in four.
+// removed particles (outflow), whose pairs are dropped from the list: two
+// searches in five fewer in the drop jet.
 bool Solver::reusePairs() {
     const std::size_t n = p_.size();
-    if (n < built_.id.size()) return dropRemoved();
+    if (n < built_.id.size() && !dropRemoved()) return false;
     if (built_.id.size() != n) return false;
     bool same = true, sameKinds = true;
     double m2 = 0.0;
@@ -118,36 +119,38 @@ void Solver::adoptKinds() {
     }
 }
 
-// The particles are those of the search less some, in the same order: their
-// rows and pairs are dropped (compactPairs), unless a kept particle has
-// changed role or moved past half the skin. Serial: it follows a removal.
+// When the particles are those of the search less some, in the same order,
+// the removed ones leave the search's record and their rows and pairs leave
+// the list (compactPairs); the check that follows compares roles and
+// displacements as after any step. The walk is serial, and as short as a pass.
 bool Solver::dropRemoved() {
     const std::size_t n = p_.size(), old = built_.id.size();
     newIndex_.resize(old);
-    std::size_t i = 0;
-    double m2 = 0.0;
-    for (std::size_t k = 0; k < old; ++k) {
+    // Up to the first removed particle nothing moves.
+    std::size_t i = static_cast<std::size_t>(std::mismatch(p_.id.begin(), p_.id.end(), built_.id.begin()).first - p_.id.begin());
+    std::iota(newIndex_.begin(), newIndex_.begin() + static_cast<std::ptrdiff_t>(i), 0u);
+    for (std::size_t k = i; k < old; ++k) {
         if (i < n && p_.id[i] == built_.id[k]) {
-            if (!sameRole(built_.kind[k], p_.kind[i])) return false;
-            m2 = std::max(m2, (p_.pos[i] - built_.pos[k]).squaredNorm());
-            newIndex_[k] = static_cast<std::uint32_t>(i++);
+            newIndex_[k] = static_cast<std::uint32_t>(i);
+            built_.pos[i] = built_.pos[k];  // i <= k: in place
+            built_.id[i] = built_.id[k];
+            built_.kind[i] = built_.kind[k];
+            needs_[i] = needs_[k];
+            fluid_[i] = fluid_[k];
+            ++i;
         } else {
             newIndex_[k] = kGone;
         }
     }
-    if (i != n || 2.0 * std::sqrt(m2) > prm_.skin * re_) return false;
-    for (std::size_t k = 0; k < old; ++k) {
-        const std::uint32_t j = newIndex_[k];
-        if (j == kGone) continue;
-        built_.pos[j] = built_.pos[k];
-        needs_[j] = needs_[k];
+    if (i != n) {  // not a removal alone: the record is spoilt, and the search rewrites it
+        built_.id.clear();
+        return false;
     }
     built_.pos.resize(n);
-    needs_.resize(n);
-    built_.id = p_.id;
+    built_.id.resize(n);
     built_.kind.resize(n);
+    needs_.resize(n);
     fluid_.resize(n);
-    adoptKinds();
     compactPairs(pl_, newIndex_);
     ++compactions_;
     return true;
