@@ -150,6 +150,24 @@ void cutBlocks(PairList& out) {
     }
 }
 
+// Inside a parallel region: the rows that threads 1, 2, ... wrote into their
+// buffers (local[u], rowsOfThread[u] entries) go after thread 0's in dst, each
+// thread copying an equal part.
+void copyOtherThreadsRows(const std::vector<std::vector<std::uint32_t>>& local,
+                          const std::vector<std::size_t>& rowsOfThread, std::uint32_t* dst) {
+    const auto nt = static_cast<std::size_t>(teamSize()), t = static_cast<std::size_t>(threadIndex());
+    std::size_t all = 0;
+    for (std::size_t u = 0; u < nt; ++u) all += rowsOfThread[u];
+    const std::size_t from = rowsOfThread[0];
+    const std::size_t lo = from + (all - from) * t / nt, hi = from + (all - from) * (t + 1) / nt;
+    std::size_t at = from;  // where thread u's rows go
+    for (std::size_t u = 1; u < nt; ++u) {
+        const std::size_t a = std::max(lo, at), b = std::min(hi, at + rowsOfThread[u]);
+        if (a < b) std::copy(local[u].data() + (a - at), local[u].data() + (b - at), dst + a);
+        at += rowsOfThread[u];
+    }
+}
+
 // Inside a parallel region: the index past the farthest partner of each
 // block. A row's partners ascend (its runs are cells in ascending order), so
 // its last is its farthest.
@@ -231,17 +249,7 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
             local[0].resize(out.offset[n]);  // thread 0's rows are already in place
             cutBlocks(out);
         }
-        // The other threads' rows, copied by all threads in equal parts.
-        const std::size_t from = out.rowsOfThread[0], all = out.offset[n];
-        const std::size_t lo = from + (all - from) * t / nt, hi = from + (all - from) * (t + 1) / nt;
-        for (std::size_t u = 1; u < nt; ++u) {
-            const std::size_t at = out.offset[n * u / nt];  // where thread u's rows go
-            const std::size_t a = std::max(lo, at), b = std::min(hi, at + out.rowsOfThread[u]);
-            if (a < b)
-                std::copy(local[u].begin() + static_cast<std::ptrdiff_t>(a - at),
-                          local[u].begin() + static_cast<std::ptrdiff_t>(b - at),
-                          local[0].begin() + static_cast<std::ptrdiff_t>(a));
-        }
+        copyOtherThreadsRows(local, out.rowsOfThread, local[0].data());
 #pragma omp barrier
         findReach(out, local[0]);
     }
@@ -251,7 +259,8 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
 // One parallel region, as buildPairs: each thread renames its share of the
 // old rows (thread 0 in place, the others into their buffers) and notes the
 // new rows' lengths; the lengths become offsets; the other threads' rows are
-// copied after thread 0's. Half the time of a search in the drop jet when serial.
+// copied after thread 0's. Serial, the renaming cost a third of a search in
+// the drop jet.
 void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
     const std::size_t rows = pl.rows();
     std::uint32_t kept = 0;  // rows after the compaction
@@ -303,17 +312,7 @@ void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
             std::swap(pl.offset, next);
             cutBlocks(pl);
         }
-        const std::size_t from = pl.rowsOfThread[0], all = pl.offset[kept];
-        const std::size_t lo = from + (all - from) * t / nt, hi = from + (all - from) * (t + 1) / nt;
-        std::size_t at = from;  // where thread u's rows go
-        for (std::size_t u = 1; u < nt; ++u) {
-            const std::size_t a = std::max(lo, at), b = std::min(hi, at + pl.rowsOfThread[u]);
-            if (a < b)
-                std::copy(local[u].begin() + static_cast<std::ptrdiff_t>(a - at),
-                          local[u].begin() + static_cast<std::ptrdiff_t>(b - at),
-                          pl.index.begin() + static_cast<std::ptrdiff_t>(a));
-            at += pl.rowsOfThread[u];
-        }
+        copyOtherThreadsRows(local, pl.rowsOfThread, pl.index.data());
 #pragma omp barrier
         findReach(pl, pl.index);
     }

@@ -56,13 +56,13 @@ struct PairList {
     std::size_t blocks() const { return reach.size(); }
     std::vector<std::vector<std::uint32_t>> scratch;  // one buffer per thread, kept warm
     std::vector<std::size_t> rowsOfThread;
-    std::vector<std::uint32_t> spareOffset;
+    std::vector<std::uint32_t> spareOffset;  // the offsets' other buffer for a compaction
     std::vector<std::uint8_t> wantedCells;
 };
 
 // Needs the particles in the order cells.sorted gives (permuted after build):
-// the partners of i are then the particles after i in its
-// own cell and in the cells after it, and the search looks only there.
+// the partners of i are then the particles after i in its own cell and in the
+// cells after it, and the search looks only there.
 void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
                 double radius, PairList& out);
 

@@ -35,6 +35,7 @@ void expectPaperFlow(const RunResult& r, bool paperTailwater) {
     // cm wide on its Fig. 2, so a closer bound would test the drawing. They
     // were seen at the paper's tailwater of 11.27 cm; at another tailwater the
     // eddies move, and the paper says nothing of where.
+    std::cout << "vortices: " << r.summary["vortices"].dump() << "\n";  // past the dump's cut above
     std::cout << "roller: " << nearestEddy(r, 0.25, 0.10) << " m, corner: " << nearestEddy(r, 0.05, 0.05) << " m\n";
     if (!paperTailwater) return;
     EXPECT_LT(nearestEddy(r, 0.25, 0.10), 0.05);
