@@ -9,6 +9,7 @@
 
 #include "fluid/kernels.hpp"
 #include "fluid/pair_sums.hpp"
+#include "fluid/pair_weights.hpp"
 
 namespace emps {
 
@@ -23,13 +24,16 @@ void numberDensities(const PairList& pl, const Vec* __restrict pos, double re, s
                      std::vector<double>& gradFactor, PairSums<double>& sums, G finish = {}) {
     gradFactor.resize(pl.index.size());
     double* __restrict gf = gradFactor.data();
+    const std::uint32_t* idx = pl.index.data();
     const PairKernel k(re);
-    sums.run(pl, n, 0.0, [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, double& ni, double& nj) {
-        const PairWeights pw = k.both((pos[j] - pos[i]).squaredNorm());
-        ni += pw.w;
-        nj += pw.w;
-        gf[s] = pw.gradOverR2;
-    }, finish);
+    sums.run(
+        pl, n, 0.0,
+        [](std::uint32_t, std::uint32_t, std::uint32_t, double w, double& ni, double& nj) {
+            ni += w;
+            nj += w;
+        },
+        finish,
+        [=](std::uint32_t i, std::uint32_t s0, std::uint32_t s1, double* w) { bothWeights(pos, idx, i, s0, s1, k, w, gf); });
 }
 
 // <grad P>_i = dim / n0_grad sum_j (P_j + P_i) (r_j - r_i) / |r_j - r_i|^2 w_grad(|r_j - r_i|),

@@ -20,6 +20,9 @@ struct NoFinish {
     void operator()(std::uint32_t, const T&) const {}
 };
 
+// The default weights of PairSums::run: none; the pair term computes its own.
+struct NoWeights {};
+
 template <class T>
 class PairSums {
 public:
@@ -27,8 +30,11 @@ public:
     // finish(i, total) or finish(i, total, thread) is called once per particle
     // with its total (in the same parallel region: no pass of its own; nothing
     // reads the particles then). The thread index is for per-thread reductions.
-    template <class F, class G = NoFinish>
-    void run(const PairList& pl, std::vector<T>& out, const T zero, F pair, G finish = {}) {
+    // With weights(i, s0, s1, w), which fills w[s - s0] for a run of row i's
+    // pairs (pair_weights.hpp: two at a time), the pair term is
+    // pair(i, j, s, w[s - s0], toI, toJ).
+    template <class F, class G = NoFinish, class W = NoWeights>
+    void run(const PairList& pl, std::vector<T>& out, const T zero, F pair, G finish = {}, W weights = {}) {
         const std::size_t nb = pl.blocks();
         out.resize(pl.rows());
         halo_.resize(nb);
@@ -47,9 +53,21 @@ public:
                 T* own = out.data();
                 for (std::uint32_t i = lo; i < hi; ++i) {
                     T ti = zero;
-                    for (std::uint32_t s = pl.offset[i], e = pl.offset[i + 1]; s < e; ++s) {
-                        const std::uint32_t j = idx[s];
-                        pair(i, j, s, ti, j < hi ? own[j] : h[j - hi]);
+                    if constexpr (std::is_same_v<W, NoWeights>) {
+                        for (std::uint32_t s = pl.offset[i], e = pl.offset[i + 1]; s < e; ++s) {
+                            const std::uint32_t j = idx[s];
+                            pair(i, j, s, ti, j < hi ? own[j] : h[j - hi]);
+                        }
+                    } else {
+                        double w[kRun];  // a row's pairs in runs of kRun: on the stack, in L1
+                        for (std::uint32_t s0 = pl.offset[i], e = pl.offset[i + 1]; s0 < e; s0 += kRun) {
+                            const std::uint32_t s1 = std::min<std::uint32_t>(e, s0 + kRun);
+                            weights(i, s0, s1, w);
+                            for (std::uint32_t s = s0; s < s1; ++s) {
+                                const std::uint32_t j = idx[s];
+                                pair(i, j, s, w[s - s0], ti, j < hi ? own[j] : h[j - hi]);
+                            }
+                        }
                     }
                     own[i] += ti;
                 }
@@ -75,6 +93,7 @@ public:
     }
 
 private:
+    static constexpr std::uint32_t kRun = 64;
     std::vector<std::vector<T>> halo_;
     BlockClaims claims_;
 };

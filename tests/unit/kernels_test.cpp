@@ -1,6 +1,10 @@
+#include <cstring>
 #include <gtest/gtest.h>
+#include <random>
+#include <vector>
 
 #include "fluid/kernels.hpp"
+#include "fluid/pair_weights.hpp"
 
 using namespace emps;
 
@@ -50,5 +54,30 @@ TEST(Weights, PairWeightsAgreeWithFormulas) {
         EXPECT_NEAR(pw.w, weight(r, re), 1e-12 * (1 + weight(r, re)));
         EXPECT_NEAR(k.w(r * r), weight(r, re), 1e-12 * (1 + weight(r, re)));
         EXPECT_NEAR(pw.gradOverR2, weightGrad(r, re) / (r * r), 1e-9 * (1 + weightGrad(r, re) / (r * r)));
+    }
+}
+
+// The packed weights of a run of pairs carry the bits of PairKernel::both,
+// pair by pair: runs of even and odd length, partners inside and beyond r_e.
+TEST(Weights, PackedRunEqualsOnePairAtATime) {
+    const double re = 0.0105;
+    const PairKernel k(re);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.3 * re, 1.3 * re);
+    std::vector<Vec> pos(40);
+    for (auto& p : pos)
+        for (int a = 0; a < kDim; ++a) p[a] = 0.5 + u(rng);
+    std::vector<std::uint32_t> idx;
+    for (std::uint32_t j = 1; j < pos.size(); ++j) idx.push_back(j);
+    for (std::uint32_t s0 : {0u, 3u}) {
+        for (std::uint32_t s1 : {s0 + 1, s0 + 6, s0 + 7, static_cast<std::uint32_t>(idx.size())}) {
+            std::vector<double> w(idx.size()), g(idx.size());
+            bothWeights(pos.data(), idx.data(), 0, s0, s1, k, w.data(), g.data());
+            for (std::uint32_t s = s0; s < s1; ++s) {
+                const PairWeights pw = k.both((pos[idx[s]] - pos[0]).squaredNorm());
+                EXPECT_EQ(std::memcmp(&w[s - s0], &pw.w, sizeof(double)), 0) << "w, pair " << s;
+                EXPECT_EQ(std::memcmp(&g[s], &pw.gradOverR2, sizeof(double)), 0) << "grad, pair " << s;
+            }
+        }
     }
 }

@@ -1,0 +1,57 @@
+#pragma once
+// The kernel weights of a run of one row's pairs, two pairs at a time in
+// SSE2 registers. Each lane does the operations of PairKernel in the same
+// order (no FMA in the build), so the bits are those of one pair at a time.
+// The density sum waits on its square roots and divisions, and a packed one
+// takes the time of one: the sum alone ran 36% faster, a dam-break step 7%.
+// The Laplacian's weights this way were slower: they would be computed for
+// the pairs with no fluid too, which its sum skips.
+#include <cstdint>
+
+#include "fluid/dim.hpp"
+#include "fluid/kernels.hpp"
+
+#if defined(__SSE2__) && EMPS_DIM == 2
+#define EMPS_PACKED_WEIGHTS 1
+#include <emmintrin.h>
+#endif
+
+namespace emps {
+
+namespace detail {
+#ifdef EMPS_PACKED_WEIGHTS
+// Squared distances from particle i to the partners of pairs s and s + 1.
+inline __m128d squaredDistances(const Vec* pos, const std::uint32_t* idx, std::uint32_t s, __m128d pi) {
+    const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(pos[idx[s]].data()), pi);
+    const __m128d d1 = _mm_sub_pd(_mm_loadu_pd(pos[idx[s + 1]].data()), pi);
+    const __m128d x = _mm_unpacklo_pd(d0, d1), y = _mm_unpackhi_pd(d0, d1);
+    return _mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y));
+}
+#endif
+}  // namespace detail
+
+// w[s - s0] = w(r_ij) and gradOverR2[s] = w_grad(r_ij) / r_ij^2 for s in [s0, s1) (PairKernel::both).
+inline void bothWeights(const Vec* pos, const std::uint32_t* idx, std::uint32_t i, std::uint32_t s0,
+                        std::uint32_t s1, const PairKernel& k, double* w, double* gradOverR2) {
+    std::uint32_t s = s0;
+#ifdef EMPS_PACKED_WEIGHTS
+    {
+        const __m128d one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0), re = _mm_set1_pd(k.re);
+        const __m128d invRe = _mm_set1_pd(k.invRe), re2 = _mm_set1_pd(k.re2), pi = _mm_loadu_pd(pos[i].data());
+        for (; s + 2 <= s1; s += 2) {
+            const __m128d r2 = detail::squaredDistances(pos, idx, s, pi);
+            const __m128d inside = _mm_and_pd(_mm_cmplt_pd(r2, re2), one);
+            const __m128d r = _mm_sqrt_pd(r2), q = _mm_div_pd(one, r), a = _mm_mul_pd(re, q), b = _mm_mul_pd(r, invRe);
+            _mm_storeu_pd(w + (s - s0), _mm_mul_pd(inside, _mm_sub_pd(_mm_add_pd(a, b), two)));
+            _mm_storeu_pd(gradOverR2 + s, _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(inside, _mm_sub_pd(a, b)), q), q));
+        }
+    }
+#endif
+    for (; s < s1; ++s) {
+        const PairWeights pw = k.both((pos[idx[s]] - pos[i]).squaredNorm());
+        w[s - s0] = pw.w;
+        gradOverR2[s] = pw.gradOverR2;
+    }
+}
+
+}  // namespace emps
