@@ -1,9 +1,14 @@
 #pragma once
 // Helpers shared by the validation and regression tests: run a shipped case
 // through the library (no command line), with overrides.
+#include <chrono>
+#include <csignal>
+#include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "app/checkpoint.hpp"
 #include "app/run.hpp"
 #include "cases/case_file.hpp"
 
@@ -19,6 +24,18 @@ inline RunResult runCase(const std::string& name, const std::vector<std::string>
     opt.frames = false;
     opt.endTime = endTime;
     return runScene(scene, opt);
+}
+
+// A thread that raises SIGINT once a run has written its first checkpoint in
+// dir (or after two minutes): a signal after a wall-clock delay would come at a
+// simulated time that depends on the machine's speed and load.
+inline std::thread sigintAfterFirstCheckpoint(const std::string& dir) {
+    return std::thread([dir] {
+        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+        while (!std::filesystem::exists(checkpointPath(dir)) && std::chrono::steady_clock::now() < giveUp)
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        std::raise(SIGINT);
+    });
 }
 
 // Linear interpolation of a [t, value] series at time t.

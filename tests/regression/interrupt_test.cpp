@@ -1,14 +1,11 @@
 // SIGINT during a run: the run stops at the next step with a status that says
 // so, writes a last frame and its summary, and leaves run.h5 readable.
-#include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <thread>
 
-#include "app/checkpoint.hpp"
 #include "support.hpp"
 
 using namespace emps;
@@ -23,12 +20,7 @@ TEST(Interrupt, SigintLeavesReadableOutput) {
     RunOptions opt;
     opt.outDir = dir;
     opt.progress = false;
-    std::thread killer([&dir] {
-        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::minutes(2);
-        while (!std::filesystem::exists(checkpointPath(dir)) && std::chrono::steady_clock::now() < giveUp)
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        std::raise(SIGINT);
-    });
+    std::thread killer = cases_test::sigintAfterFirstCheckpoint(dir);
     const RunResult r = runScene(scene, opt);
     killer.join();
     EXPECT_EQ(r.status.rfind("interrupted by signal", 0), 0u) << r.status;

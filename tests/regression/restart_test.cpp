@@ -1,8 +1,6 @@
 // Checkpoint and restart (issue 6): a run stopped and resumed from its
 // checkpoint equals the run that went through, bit for bit for the fluid
 // (same thread count); with blocks within the tolerance Bullet allows.
-#include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -89,12 +87,7 @@ TEST(Restart, SigintThenResumeEqualsUninterrupted) {
     // The signal follows the first checkpoint (t = 0.2 s), not a wall-clock
     // delay, whose simulated time depends on the machine's load (the test
     // failed under ctest -j2 with a 300 ms delay).
-    std::thread killer([&b] {
-        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::minutes(2);
-        while (!std::filesystem::exists(checkpointPath(b)) && std::chrono::steady_clock::now() < giveUp)
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        std::raise(SIGINT);
-    });
+    std::thread killer = cases_test::sigintAfterFirstCheckpoint(b);
     const RunResult stopped = runInto(b, "drop_jet.toml", small, 1.0);
     killer.join();
     ASSERT_EQ(stopped.status.rfind("interrupted by signal", 0), 0u) << stopped.status;
