@@ -273,7 +273,6 @@ void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
     auto& local = pl.scratch;
     local.resize(static_cast<std::size_t>(maxThreads));
     pl.rowsOfThread.resize(static_cast<std::size_t>(maxThreads));
-    std::vector<std::uint32_t> firstRow(static_cast<std::size_t>(maxThreads) + 1, kept);
     auto& next = pl.spareOffset;
     next.resize(kept + 1);
     next[0] = 0;
@@ -284,11 +283,12 @@ void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
         if (t > 0 && local[t].size() < pl.offset[end] - pl.offset[begin]) local[t].resize(pl.offset[end] - pl.offset[begin]);
         std::uint32_t* dst = t == 0 ? pl.index.data() : local[t].data();  // in place: thread 0 writes behind what it reads
         std::size_t w = 0;
-        bool first = true;
+        std::uint32_t rowsFrom = kGone, rowsTo = 0;  // this thread's new rows: its kept old rows
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint32_t r = newIndex[k];
             if (r == kGone) continue;
-            if (first) firstRow[t] = r, first = false;
+            rowsFrom = std::min(rowsFrom, r);
+            rowsTo = r + 1;
             const std::size_t before = w;
             for (std::uint32_t s = pl.offset[k]; s < pl.offset[k + 1]; ++s) {
                 const std::uint32_t j = newIndex[pl.index[s]];
@@ -301,10 +301,7 @@ void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
 #pragma omp barrier
         std::uint32_t run = 0;
         for (std::size_t u = 0; u < t; ++u) run += static_cast<std::uint32_t>(pl.rowsOfThread[u]);
-        std::uint32_t lastRow = kept;  // past this thread's new rows: the next thread's first, or the end
-        for (std::size_t u = t + 1; u < nt && lastRow == kept; ++u) lastRow = firstRow[u];
-        if (!first)
-            for (std::uint32_t r = firstRow[t]; r < lastRow; ++r) next[r + 1] = run += next[r + 1];
+        for (std::uint32_t r = rowsFrom; r < rowsTo; ++r) next[r + 1] = run += next[r + 1];
 #pragma omp barrier
 #pragma omp single
         {

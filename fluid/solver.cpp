@@ -59,13 +59,16 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
         for (std::size_t i = 0; i < n; ++i) {
             const Kind k = p_.kind[i];
             const bool boundary = k == Kind::Wall || k == Kind::Block;
-            bool need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
+            bool need;
             if (givenNeeds) {
                 need = (*givenNeeds)[cells_.sorted[i]] != 0;
-            } else if (!need && boundary) {
-                const IVec& c = cells_.coord[i];
-                forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(cells_.grid.cells.array() - 1).matrix(),
-                             [&](const IVec& q) { need = need || wet_[cells_.cellIndex(q)]; });
+            } else {
+                need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
+                if (!need && boundary) {
+                    const IVec& c = cells_.coord[i];
+                    forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(cells_.grid.cells.array() - 1).matrix(),
+                                 [&](const IVec& q) { need = need || wet_[cells_.cellIndex(q)]; });
+                }
             }
             if (!need && boundary) p_.pressure[i] = p_.numberDensity[i] = 0.0;
             needs_[i] = need ? 1 : 0;
@@ -107,7 +110,7 @@ bool Solver::reusePairs() {
         sameKinds = sameKinds && built_.kind[i] == p_.kind[i];
         m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm());
     }
-    if (!same || 2.0 * std::sqrt(m2) > prm_.skin * re_) return false;
+    if (!same || pastHalfSkin(std::sqrt(m2))) return false;
     if (!sameKinds) adoptKinds();
     return true;
 }
@@ -257,7 +260,7 @@ void Solver::step() {
     const Moves moves = viscosityAndPredict();
     lastMaxMove_ = moves.step;
     // The density needs every pair within r_e at r*: past half the skin, search again there.
-    if (2.0 * moves.sinceSearch > prm_.skin * re_) buildLists();
+    if (pastHalfSkin(moves.sinceSearch)) buildLists();
     densityAndPressure();
     pressureGradientAndCorrect();
     if (prm_.aids.collision) collide();

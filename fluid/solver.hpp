@@ -100,6 +100,9 @@ public:
 private:
     void buildLists(const std::vector<std::uint8_t>* givenNeeds = nullptr);
     bool sameParticlesAsSearch() const;
+    // A particle this far from where it was at the search may have a partner
+    // within r_e that the list lacks.
+    bool pastHalfSkin(double shift) const { return 2.0 * shift > prm_.skin * re_; }
     bool reusePairs();
     bool dropRemoved();
     void adoptKinds();
