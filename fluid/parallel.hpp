@@ -36,12 +36,20 @@ inline int teamSize() {
 #endif
 }
 
+// Inside a spin-wait: tells the core that this is one (x86: pause).
+inline void spinPause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
 // Blocks 0..n-1 shared by the threads of a parallel region. Each thread first
 // takes the blocks of its own contiguous share, in order, so that it sums the
 // same particles in every call (they are still in its core's cache); then it
 // takes what is left of the others' shares, so that a core slowed by the host
 // (these are VM cores) or a share of costlier pairs holds no thread up.
-// Which thread sums a block changes no result.
+// Which thread sums a block changes no result. Each block is also marked
+// when summed and claimed once for its completion (pair_sums.hpp).
 class BlockClaims {
 public:
     // Outside the parallel region, before it.
@@ -50,10 +58,19 @@ public:
             shares_ = std::make_unique<Share[]>(static_cast<std::size_t>(threads));
             capacity_ = threads;
         }
+        if (n > blocks_) {
+            summed_ = std::make_unique<std::atomic<bool>[]>(n);
+            completion_ = std::make_unique<std::atomic<bool>[]>(n);
+            blocks_ = n;
+        }
         threads_ = threads;
         for (int t = 0; t < threads; ++t) {
             shares_[t].next.store(n * t / threads, std::memory_order_relaxed);
             shares_[t].end = n * (t + 1) / threads;
+        }
+        for (std::size_t b = 0; b < n; ++b) {
+            summed_[b].store(false, std::memory_order_relaxed);
+            completion_[b].store(false, std::memory_order_relaxed);
         }
     }
     // Inside it, by every thread: f(b) once per block over all threads. No
@@ -66,6 +83,14 @@ public:
             for (std::size_t b; (b = s.next.fetch_add(1, std::memory_order_relaxed)) < s.end;) f(b);
         }
     }
+    // What a thread wrote before markSummed(b) is seen by a thread that then
+    // finds summed(b).
+    void markSummed(std::size_t b) { summed_[b].store(true, std::memory_order_release); }
+    bool summed(std::size_t b) const { return summed_[b].load(std::memory_order_acquire); }
+    // True for the one caller that gets block b's completion.
+    bool claimCompletion(std::size_t b) {
+        return !completion_[b].load(std::memory_order_relaxed) && !completion_[b].exchange(true, std::memory_order_relaxed);
+    }
 
 private:
     struct alignas(64) Share {
@@ -75,6 +100,8 @@ private:
     std::unique_ptr<Share[]> shares_;
     int capacity_ = 0;
     int threads_ = 1;
+    std::unique_ptr<std::atomic<bool>[]> summed_, completion_;
+    std::size_t blocks_ = 0;
 };
 
 }  // namespace emps

@@ -4,6 +4,9 @@
 #include "fluid/operators.hpp"
 #include "fluid/solver.hpp"
 
+#include <omp.h>
+#include <random>
+
 using namespace emps;
 
 namespace {
@@ -88,4 +91,56 @@ TEST(Operators, NumberDensityOfFullLatticeIsReference) {
     PairSums<double> sums;
     numberDensities(L.pl, L.pos.data(), re, n, factor, sums);
     EXPECT_NEAR(n[L.centre], ref.n0, 1e-12 * ref.n0);
+}
+
+// A finish that moves its particle (as the prediction and the correction do)
+// must run only when every pair holding that particle is summed; the blocks
+// are completed while others are still being summed (pair_sums.hpp). The
+// result must then be that of two passes, all sums first and every finish
+// after, bit for bit, at any thread count: more threads than cores make the
+// interleavings vary from one repetition to the next.
+TEST(PairSums, FinishThatMovesParticlesEqualsTwoPasses) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const std::size_t n = 12000;
+    const double radius = 0.02;
+    std::vector<Vec> start(n);
+    for (auto& p : start)
+        for (int a = 0; a < kDim; ++a) p[a] = u(rng);
+    CellList cl;
+    Grid g{Vec::Constant(-radius), radius, IVec::Constant(static_cast<int>(std::ceil(1.0 / radius)) + 2)};
+    cl.build(g, start);
+    std::vector<Vec> sorted;
+    for (std::uint32_t k : cl.sorted) sorted.push_back(start[k]);
+    start = sorted;
+    PairList pl;
+    buildPairs(cl, start, std::vector<std::uint8_t>(n, 1), radius, pl);
+    ASSERT_GT(pl.blocks(), 8u);
+    auto term = [](const Vec* pos) {
+        return [pos](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& ti, Vec& tj) {
+            const Vec r = pos[j] - pos[i];
+            const Vec t = (1.0 / (1e-4 + r.squaredNorm())) * r;
+            ti += t;
+            tj -= t;
+        };
+    };
+    const double step = 1e-7;
+    std::vector<Vec> expected = start, totals;
+    PairSums<Vec> sums;
+    sums.run(pl, totals, Vec::Zero(), term(expected.data()));
+    for (std::size_t i = 0; i < n; ++i) expected[i] += step * totals[i];
+
+    const int saved = threadCount();
+    for (int threads : {1, 2, 3, 4}) {
+        omp_set_num_threads(threads);
+        for (int rep = 0; rep < 10; ++rep) {
+            std::vector<Vec> pos = start;
+            Vec* p = pos.data();
+            sums.run(pl, totals, Vec::Zero(), term(p), [p, step](std::uint32_t i, const Vec& t) { p[i] += step * t; });
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < n; ++i) differ += pos[i] != expected[i];
+            ASSERT_EQ(differ, 0u) << threads << " threads, repetition " << rep;
+        }
+    }
+    omp_set_num_threads(saved);
 }
