@@ -131,7 +131,7 @@ TEST(PairSums, FinishThatMovesParticlesEqualsTwoPasses) {
     for (std::size_t i = 0; i < n; ++i) expected[i] += step * totals[i];
 
     const int saved = threadCount();
-    for (int threads : {1, 2, 3, 4}) {
+    for (int threads : {1, 2, 3, 4, 7, 16}) {
         omp_set_num_threads(threads);
         for (int rep = 0; rep < 10; ++rep) {
             std::vector<Vec> pos = start;
