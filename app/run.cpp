@@ -200,8 +200,8 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         solver.setBoundaryForces(blocks || metrics.samples(solver.steps() + 1));
         solver.step();
         particleSteps += static_cast<double>(solver.particles().size());
-        if (blocks) blocks->afterStep(solver.particles(), solver.boundaryForce(), dt, solver.time());
-        if (channel) channel->afterStep(solver.particles(), dt);
+        if (blocks) blocks->afterStep(solver.editParticles(), solver.boundaryForce(), dt, solver.time());
+        if (channel) channel->afterStep(solver.editParticles(), dt);
         metrics.afterStep(solver, channel.get());
         // A blow-up or a signal ends the run with a last frame and a status that
         // says why. A blown-up state is no place to continue from: the last good

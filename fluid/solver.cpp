@@ -99,6 +99,10 @@ bool sameRole(Kind a, Kind b) { return a == b || (moves(a) && moves(b)); }
 // removed particles (outflow), whose pairs are dropped from the list: two
 // searches in five fewer in the drop jet.
 bool Solver::reusePairs() {
+    // Unless someone else has had the particles, they are those of the search
+    // in the same roles, and the correction has measured their distance
+    // from it: no pass (at 2 threads it cost a fork and a join per step).
+    if (!edited_ && endShift_ >= 0.0) return !pastHalfSkin(endShift_);
     const std::size_t n = p_.size();
     if (n < built_.id.size() && !dropRemoved()) return false;
     if (built_.id.size() != n) return false;
@@ -239,11 +243,14 @@ void Solver::densityAndPressure() {
 // Step 3: u^{n+1} = u* - dt/rho0 <grad P>_i,  r^{n+1} = r* + dt (u^{n+1} - u*).
 // Every gradient is taken at r* before any particle moves. With boundary
 // forces, each non-fluid particle j takes the reaction of its fluid pairs'
-// pressure terms, -d^dim <grad P>_j summed over those pairs.
+// pressure terms, -d^dim <grad P>_j summed over those pairs. Each particle's
+// distance from its position at the search is measured where it is final,
+// for the next step's reusePairs.
 void Solver::pressureGradientAndCorrect() {
     const double dt = prm_.dt, rho0 = prm_.density, vol = std::pow(prm_.spacing, kDim);
+    endMax_.assign(static_cast<std::size_t>(threadCount()), MoveMax{});
     pressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(), ref_, pairSum_,
-                      vecSums_, [&](std::uint32_t i, const Vec& grad) {
+                      vecSums_, [&](std::uint32_t i, const Vec& grad, int thread) {
                           if (fluid_[i]) {
                               const Vec du = -dt / rho0 * grad;
                               p_.vel[i] += du;
@@ -251,7 +258,15 @@ void Solver::pressureGradientAndCorrect() {
                           } else if (prm_.boundaryForces) {
                               force_[i] -= vol * grad;
                           }
+                          // Stored only when larger: a store every row would chain each row's
+                          // load to the last one's store.
+                          const double d2 = (p_.pos[i] - built_.pos[i]).squaredNorm();
+                          double& m = endMax_[static_cast<std::size_t>(thread)].shift2;
+                          if (d2 > m) m = d2;
                       });
+    double m2 = 0.0;
+    for (const MoveMax& m : endMax_) m2 = std::max(m2, m.shift2);
+    endShift_ = std::sqrt(m2);
 }
 
 void Solver::step() {
@@ -265,6 +280,8 @@ void Solver::step() {
     pressureGradientAndCorrect();
     if (prm_.aids.collision) collide();
     if (prm_.aids.shifting) shift();
+    if (prm_.aids.collision || prm_.aids.shifting) endShift_ = -1.0;
+    edited_ = false;
     time_ += prm_.dt;
     ++steps_;
 }

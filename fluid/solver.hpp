@@ -65,8 +65,13 @@ public:
     void step();
     std::optional<Fault> check() const;
 
-    Particles& particles() { return p_; }
     const Particles& particles() const { return p_; }
+    // For changes between steps (open channel, blocks, tests): the next step
+    // then checks the particles against its pairs in full.
+    Particles& editParticles() {
+        edited_ = true;
+        return p_;
+    }
     const FluidParams& params() const { return prm_; }
     const Reference& reference() const { return ref_; }
     double re() const { return re_; }
@@ -148,6 +153,12 @@ private:
         double speed2 = 0.0, shift2 = 0.0;
     };
     std::vector<MoveMax> moveMax_;
+    std::vector<MoveMax> endMax_;  // the correction's: only shift2
+    // Whether the particles were handed out for changes since the last
+    // step, and how far, at its end, they were from the search's positions
+    // (< 0: not known, the stability aids moved them after).
+    bool edited_ = true;
+    double endShift_ = -1.0;
     std::vector<Vec> pairSum_;  // per-particle sums of the pair terms of the current operator
     std::vector<Vec> delta_;    // stability aids' velocity or position changes
     std::vector<Vec> force_;

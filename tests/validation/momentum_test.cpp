@@ -33,7 +33,7 @@ TEST(Momentum, FluidPlusBlockMomentumEqualsMinusWallImpulse) {
         solver.step();
         ASSERT_FALSE(solver.check());
         const auto& p = solver.particles();
-        blocks.afterStep(solver.particles(), solver.boundaryForce(), dt);
+        blocks.afterStep(solver.editParticles(), solver.boundaryForce(), dt);
         double fluid = 0;
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p.kind[i] == Kind::Fluid) fluid += m * p.vel[i][0];
