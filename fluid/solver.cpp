@@ -136,22 +136,30 @@ bool Solver::dropRemoved() {
     // Up to the first removed particle nothing moves.
     std::size_t i = static_cast<std::size_t>(std::mismatch(p_.id.begin(), p_.id.end(), built_.id.begin()).first - p_.id.begin());
     std::iota(newIndex_.begin(), newIndex_.begin() + static_cast<std::ptrdiff_t>(i), 0u);
-    for (std::size_t k = i; k < old; ++k) {
+    const std::size_t first = i;
+    for (std::size_t k = first; k < old; ++k) {
         if (i < n && p_.id[i] == built_.id[k]) {
             newIndex_[k] = static_cast<std::uint32_t>(i);
-            built_.pos[i] = built_.pos[k];  // i <= k: in place
-            built_.id[i] = built_.id[k];
-            built_.kind[i] = built_.kind[k];
-            needs_[i] = needs_[k];
-            fluid_[i] = fluid_[k];
             ++i;
         } else {
             newIndex_[k] = kGone;
         }
     }
-    if (i != n) {  // not a removal alone: the record is spoilt, and the search rewrites it
-        built_.id.clear();
-        return false;
+    if (i != n) return false;  // not a removal alone: the search rewrites the record
+    // The record's fields side by side, each in place (new index <= old).
+    auto keep = [&](auto& field) {
+        for (std::size_t k = first; k < old; ++k)
+            if (newIndex_[k] != kGone) field[newIndex_[k]] = field[k];
+    };
+#pragma omp parallel for schedule(dynamic)
+    for (int f = 0; f < 5; ++f) {
+        switch (f) {
+            case 0: keep(built_.pos); break;
+            case 1: keep(built_.id); break;
+            case 2: keep(built_.kind); break;
+            case 3: keep(needs_); break;
+            default: keep(fluid_); break;
+        }
     }
     built_.pos.resize(n);
     built_.id.resize(n);
