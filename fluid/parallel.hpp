@@ -43,6 +43,18 @@ inline void spinPause() {
 #endif
 }
 
+// f(x) for each x of xs, the calls shared among the threads (fields of the
+// particles each compacted in place, side by side).
+template <class F, class... X>
+void sideBySide(F&& f, X&... xs) {
+    constexpr int n = sizeof...(X);
+#pragma omp parallel for schedule(dynamic)
+    for (int k = 0; k < n; ++k) {
+        int at = 0;
+        ((at++ == k ? f(xs) : void()), ...);
+    }
+}
+
 // Blocks 0..n-1 shared by the threads of a parallel region. Each thread first
 // takes the blocks of its own contiguous share, in order, so that it sums the
 // same particles in every call (they are still in its core's cache); then it

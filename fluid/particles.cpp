@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "fluid/parallel.hpp"
+
 namespace emps {
 
 namespace {
@@ -72,23 +74,11 @@ void Particles::permute(const std::vector<std::uint32_t>& order, Particles& spar
     body.swap(spare.body);
 }
 
-// The fields are compacted side by side, one per thread at a time: each in
-// place, in order (serial, this held the other thread idle for 2% of a
-// drop-jet run).
+// The fields are compacted side by side, each in place, in order (serial,
+// this held the other thread idle for 2% of a drop-jet run).
 std::size_t Particles::removeFlagged(const std::vector<std::uint8_t>& flag) {
     const std::size_t before = size();
-#pragma omp parallel for schedule(dynamic)
-    for (int f = 0; f < 7; ++f) {
-        switch (f) {
-            case 0: compact(pos, flag); break;
-            case 1: compact(vel, flag); break;
-            case 2: compact(pressure, flag); break;
-            case 3: compact(numberDensity, flag); break;
-            case 4: compact(id, flag); break;
-            case 5: compact(body, flag); break;
-            default: compact(kind, flag); break;
-        }
-    }
+    sideBySide([&](auto& field) { compact(field, flag); }, pos, vel, pressure, numberDensity, id, body, kind);
     return before - size();
 }
 

@@ -147,20 +147,12 @@ bool Solver::dropRemoved() {
     }
     if (i != n) return false;  // not a removal alone: the search rewrites the record
     // The record's fields side by side, each in place (new index <= old).
-    auto keep = [&](auto& field) {
-        for (std::size_t k = first; k < old; ++k)
-            if (newIndex_[k] != kGone) field[newIndex_[k]] = field[k];
-    };
-#pragma omp parallel for schedule(dynamic)
-    for (int f = 0; f < 5; ++f) {
-        switch (f) {
-            case 0: keep(built_.pos); break;
-            case 1: keep(built_.id); break;
-            case 2: keep(built_.kind); break;
-            case 3: keep(needs_); break;
-            default: keep(fluid_); break;
-        }
-    }
+    sideBySide(
+        [&](auto& field) {
+            for (std::size_t k = first; k < old; ++k)
+                if (newIndex_[k] != kGone) field[newIndex_[k]] = field[k];
+        },
+        built_.pos, built_.id, built_.kind, needs_, fluid_);
     built_.pos.resize(n);
     built_.id.resize(n);
     built_.kind.resize(n);

@@ -67,7 +67,8 @@ public:
 
     const Particles& particles() const { return p_; }
     // For changes between steps (open channel, blocks, tests): the next step
-    // then checks the particles against its pairs in full.
+    // then checks the particles against its pairs in full. Ask for it each
+    // time: a reference kept over a step does not mark later changes.
     Particles& editParticles() {
         edited_ = true;
         return p_;
