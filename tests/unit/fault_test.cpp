@@ -1,4 +1,5 @@
-// Blow-up detection: the solver names the particle and the cause.
+// Blow-up detection: the solver names the particle and the cause. And the
+// solver's check that its pairs still hold.
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
@@ -57,4 +58,21 @@ TEST(Faults, WallPenetrationIsNamed) {
     const auto fault = s.check();
     ASSERT_TRUE(fault);
     EXPECT_NE(fault->cause.find("particle 11 went through a wall"), std::string::npos) << fault->cause;
+}
+
+// The pairs are checked in full after the particles were handed out for
+// changes, and not otherwise (the correction measured the displacements).
+TEST(Solver, ParticlesMovedBetweenStepsAreSearchedAgain) {
+    Solver s = twoParticles(Vec::Constant(0.6), Vec::Zero());
+    s.step();
+    s.step();
+    EXPECT_EQ(s.neighbourRebuilds(), 1);  // at rest: the first search holds
+    const double d = s.params().spacing;
+    s.editParticles().pos[1][0] += 0.3 * d;  // past half the skin (0.21 d)
+    s.step();
+    EXPECT_EQ(s.neighbourRebuilds(), 2);
+    s.editParticles().pos[1][0] += 0.1 * d;  // within it
+    s.step();
+    s.step();
+    EXPECT_EQ(s.neighbourRebuilds(), 2);
 }

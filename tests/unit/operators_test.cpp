@@ -144,26 +144,3 @@ TEST(PairSums, FinishThatMovesParticlesEqualsTwoPasses) {
     }
     omp_set_num_threads(saved);
 }
-
-// The pairs are checked in full after the particles were handed out for
-// changes, and not otherwise (the correction measured the displacements).
-TEST(Solver, ParticlesMovedBetweenStepsAreSearchedAgain) {
-    FluidParams f;
-    f.spacing = 0.01;
-    f.dt = 1e-4;
-    f.soundSpeed = 10;
-    Particles p;
-    p.add(Vec::Constant(0.3), Vec::Zero(), Kind::Fluid);
-    p.add(Vec::Constant(0.6), Vec::Zero(), Kind::Fluid);
-    Solver s(f, p, Box{Vec::Zero(), Vec::Ones()});
-    s.step();
-    s.step();
-    EXPECT_EQ(s.neighbourRebuilds(), 1);  // at rest: the first search holds
-    s.editParticles().pos[1][0] += 0.3 * f.spacing;  // past half the skin (0.21 d)
-    s.step();
-    EXPECT_EQ(s.neighbourRebuilds(), 2);
-    s.editParticles().pos[1][0] += 0.1 * f.spacing;  // within it
-    s.step();
-    s.step();
-    EXPECT_EQ(s.neighbourRebuilds(), 2);
-}
