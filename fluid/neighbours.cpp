@@ -180,6 +180,29 @@ void findReach(PairList& out, const std::vector<std::uint32_t>& index) {
         out.reach[b] = r;
     }
 }
+
+// Inside a parallel region, by every thread once it has written its rows
+// (thread 0's at the start of index, the others' in out.scratch), their
+// count in out.rowsOfThread and each row's length at out.offset[r + 1] for
+// its rows [from, to): the lengths become offsets, the rows are copied
+// together, and the blocks and their reach are found.
+void joinRows(PairList& out, std::vector<std::uint32_t>& index, std::size_t from, std::size_t to) {
+    const auto t = static_cast<std::size_t>(threadIndex());
+#pragma omp barrier
+    // Each thread over its own rows, from where the shares before it end.
+    std::uint32_t run = 0;
+    for (std::size_t u = 0; u < t; ++u) run += static_cast<std::uint32_t>(out.rowsOfThread[u]);
+    for (std::size_t r = from; r < to; ++r) out.offset[r + 1] = run += out.offset[r + 1];
+#pragma omp barrier
+#pragma omp single
+    {
+        index.resize(out.offset.back());  // thread 0's rows are already in place
+        cutBlocks(out);
+    }
+    copyOtherThreadsRows(out.scratch, out.rowsOfThread, index.data());
+#pragma omp barrier
+    findReach(out, index);
+}
 }  // namespace
 
 // One parallel region: the wanted cells, each thread's rows into its own
@@ -237,30 +260,15 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
             out.offset[i + 1] = static_cast<std::uint32_t>(used - before);
         }
         out.rowsOfThread[t] = used;
-#pragma omp barrier
-        // Row lengths into offsets, each thread over its own rows from where
-        // the shares before it end.
-        std::uint32_t run = 0;
-        for (std::size_t u = 0; u < t; ++u) run += static_cast<std::uint32_t>(out.rowsOfThread[u]);
-        for (std::size_t i = begin; i < end; ++i) out.offset[i + 1] = run += out.offset[i + 1];
-#pragma omp barrier
-#pragma omp single
-        {
-            local[0].resize(out.offset[n]);  // thread 0's rows are already in place
-            cutBlocks(out);
-        }
-        copyOtherThreadsRows(local, out.rowsOfThread, local[0].data());
-#pragma omp barrier
-        findReach(out, local[0]);
+        joinRows(out, local[0], begin, end);
     }
     std::swap(out.index, local[0]);
 }
 
 // One parallel region, as buildPairs: each thread renames its share of the
 // old rows (thread 0 in place, the others into their buffers) and notes the
-// new rows' lengths; the lengths become offsets; the other threads' rows are
-// copied after thread 0's. Serial, the renaming cost a third of a search in
-// the drop jet.
+// new rows' lengths; then joinRows. Serial, the renaming cost a third of a
+// search in the drop jet.
 void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
     const std::size_t rows = pl.rows();
     std::uint32_t kept = 0;  // rows after the compaction
@@ -273,14 +281,17 @@ void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
     auto& local = pl.scratch;
     local.resize(static_cast<std::size_t>(maxThreads));
     pl.rowsOfThread.resize(static_cast<std::size_t>(maxThreads));
-    auto& next = pl.spareOffset;
-    next.resize(kept + 1);
-    next[0] = 0;
+    // The old offsets are read from the spare buffer; the new ones go where
+    // joinRows and the list expect them.
+    std::swap(pl.offset, pl.spareOffset);
+    const std::vector<std::uint32_t>& old = pl.spareOffset;
+    pl.offset.resize(kept + 1);
+    pl.offset[0] = 0;
 #pragma omp parallel num_threads(maxThreads)
     {
         const auto nt = static_cast<std::size_t>(teamSize()), t = static_cast<std::size_t>(threadIndex());
         const std::size_t begin = rows * t / nt, end = rows * (t + 1) / nt;
-        if (t > 0 && local[t].size() < pl.offset[end] - pl.offset[begin]) local[t].resize(pl.offset[end] - pl.offset[begin]);
+        if (t > 0 && local[t].size() < old[end] - old[begin]) local[t].resize(old[end] - old[begin]);
         std::uint32_t* dst = t == 0 ? pl.index.data() : local[t].data();  // in place: thread 0 writes behind what it reads
         std::size_t w = 0;
         std::uint32_t rowsFrom = kGone, rowsTo = 0;  // this thread's new rows: its kept old rows
@@ -290,28 +301,15 @@ void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
             rowsFrom = std::min(rowsFrom, r);
             rowsTo = r + 1;
             const std::size_t before = w;
-            for (std::uint32_t s = pl.offset[k]; s < pl.offset[k + 1]; ++s) {
+            for (std::uint32_t s = old[k]; s < old[k + 1]; ++s) {
                 const std::uint32_t j = newIndex[pl.index[s]];
                 dst[w] = j;
                 w += j != kGone;
             }
-            next[r + 1] = static_cast<std::uint32_t>(w - before);
+            pl.offset[r + 1] = static_cast<std::uint32_t>(w - before);
         }
         pl.rowsOfThread[t] = w;
-#pragma omp barrier
-        std::uint32_t run = 0;
-        for (std::size_t u = 0; u < t; ++u) run += static_cast<std::uint32_t>(pl.rowsOfThread[u]);
-        for (std::uint32_t r = rowsFrom; r < rowsTo; ++r) next[r + 1] = run += next[r + 1];
-#pragma omp barrier
-#pragma omp single
-        {
-            pl.index.resize(next[kept]);
-            std::swap(pl.offset, next);
-            cutBlocks(pl);
-        }
-        copyOtherThreadsRows(local, pl.rowsOfThread, pl.index.data());
-#pragma omp barrier
-        findReach(pl, pl.index);
+        joinRows(pl, pl.index, rowsFrom, rowsTo);  // none kept: from > to
     }
 }
 
