@@ -3,6 +3,7 @@
 #include <random>
 
 #include "fluid/neighbours.hpp"
+#include "random_cloud.hpp"
 
 using namespace emps;
 
@@ -13,22 +14,17 @@ TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const std::size_t n = 3000;
-    std::vector<Vec> pos(n);
-    for (auto& p : pos)
+    cloud_test::Cloud c;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec p;
         for (int a = 0; a < kDim; ++a) p[a] = u(rng);
-    std::vector<std::uint8_t> needs(n);
-    for (std::size_t i = 0; i < n; ++i) needs[i] = i % 3 != 0;  // some rows not wanted
+        c.pos.push_back(p);
+        c.needs.push_back(i % 3 != 0);  // some rows not wanted
+    }
     const double radius = 0.031;
-    CellList cl;
-    Grid g{Vec::Constant(-radius), radius, IVec::Constant(static_cast<int>(std::ceil(1.0 / radius)) + 2)};
-    cl.build(g, pos);
-    std::vector<Vec> p2;
-    std::vector<std::uint8_t> n2;
-    for (std::uint32_t k : cl.sorted) p2.push_back(pos[k]), n2.push_back(needs[k]);
-    pos = p2;
-    needs = n2;
-    PairList pl;
-    buildPairs(cl, pos, needs, radius, pl);
+    const PairList pl = cloud_test::search(c, radius);
+    const std::vector<Vec>& pos = c.pos;
+    const std::vector<std::uint8_t>& needs = c.needs;
     ASSERT_EQ(pl.rows(), n);
     std::size_t pairs = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -54,28 +50,6 @@ TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
     }
 }
 
-namespace {
-struct Cloud {
-    std::vector<Vec> pos;
-    std::vector<std::uint8_t> needs;
-};
-
-// Sorted by cell, as the solver keeps its particles: the list of a search.
-PairList search(Cloud& c, const Grid& g, double radius, bool sort) {
-    CellList cl;
-    cl.build(g, c.pos);
-    if (sort) {
-        Cloud s;
-        for (std::uint32_t k : cl.sorted) s.pos.push_back(c.pos[k]), s.needs.push_back(c.needs[k]);
-        c = s;
-    } else {
-        for (std::size_t k = 0; k < cl.sorted.size(); ++k) EXPECT_EQ(cl.sorted[k], k) << "not in cell order";
-    }
-    PairList pl;
-    buildPairs(cl, c.pos, c.needs, radius, pl);
-    return pl;
-}
-}  // namespace
 
 // Removing particles and compacting the list gives the list that a search of
 // the remaining particles at the same positions, with the same needs, builds:
@@ -84,7 +58,7 @@ TEST(Neighbours, CompactionAfterRemovalEqualsSearch) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const std::size_t n = 4000;
-    Cloud all;
+    cloud_test::Cloud all;
     for (std::size_t i = 0; i < n; ++i) {
         Vec p;
         for (int a = 0; a < kDim; ++a) p[a] = u(rng);
@@ -92,10 +66,9 @@ TEST(Neighbours, CompactionAfterRemovalEqualsSearch) {
         all.needs.push_back(u(rng) < 0.7);
     }
     const double radius = 0.03;
-    const Grid g{Vec::Constant(-radius), radius, IVec::Constant(static_cast<int>(std::ceil(1.0 / radius)) + 2)};
-    PairList pl = search(all, g, radius, true);
+    PairList pl = cloud_test::search(all, radius);
     std::vector<std::uint32_t> newIndex(n);
-    Cloud kept;
+    cloud_test::Cloud kept;
     for (std::size_t k = 0; k < n; ++k) {
         // A run of removals and scattered ones, the first and last particles too.
         const bool gone = k == 0 || k == n - 1 || (k > 1000 && k < 1200) || u(rng) < 0.05;
@@ -103,7 +76,7 @@ TEST(Neighbours, CompactionAfterRemovalEqualsSearch) {
         if (!gone) kept.pos.push_back(all.pos[k]), kept.needs.push_back(all.needs[k]);
     }
     compactPairs(pl, newIndex);
-    const PairList fresh = search(kept, g, radius, false);
+    const PairList fresh = cloud_test::search(kept, radius, false);
     EXPECT_EQ(pl.offset, fresh.offset);
     EXPECT_EQ(pl.index, fresh.index);
     EXPECT_EQ(pl.blockStart, fresh.blockStart);

@@ -7,6 +7,8 @@
 #include <omp.h>
 #include <random>
 
+#include "random_cloud.hpp"
+
 using namespace emps;
 
 namespace {
@@ -103,18 +105,15 @@ TEST(PairSums, FinishThatMovesParticlesEqualsTwoPasses) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const std::size_t n = 12000;
-    const double radius = 0.02;
-    std::vector<Vec> start(n);
-    for (auto& p : start)
+    cloud_test::Cloud c;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec p;
         for (int a = 0; a < kDim; ++a) p[a] = u(rng);
-    CellList cl;
-    Grid g{Vec::Constant(-radius), radius, IVec::Constant(static_cast<int>(std::ceil(1.0 / radius)) + 2)};
-    cl.build(g, start);
-    std::vector<Vec> sorted;
-    for (std::uint32_t k : cl.sorted) sorted.push_back(start[k]);
-    start = sorted;
-    PairList pl;
-    buildPairs(cl, start, std::vector<std::uint8_t>(n, 1), radius, pl);
+        c.pos.push_back(p);
+        c.needs.push_back(1);
+    }
+    const PairList pl = cloud_test::search(c, 0.02);
+    const std::vector<Vec>& start = c.pos;
     ASSERT_GT(pl.blocks(), 8u);
     auto term = [](const Vec* pos) {
         return [pos](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& ti, Vec& tj) {
