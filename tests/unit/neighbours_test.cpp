@@ -12,15 +12,8 @@ using namespace emps;
 // every partner.
 TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
     std::mt19937 rng(42);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
     const std::size_t n = 3000;
-    cloud_test::Cloud c;
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec p;
-        for (int a = 0; a < kDim; ++a) p[a] = u(rng);
-        c.pos.push_back(p);
-        c.needs.push_back(i % 3 != 0);  // some rows not wanted
-    }
+    cloud_test::Cloud c = cloud_test::randomCloud(n, rng, [](std::size_t i) { return i % 3 != 0; });  // some rows not wanted
     const double radius = 0.031;
     const PairList pl = cloud_test::search(c, radius);
     const std::vector<Vec>& pos = c.pos;
@@ -58,13 +51,7 @@ TEST(Neighbours, CompactionAfterRemovalEqualsSearch) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const std::size_t n = 4000;
-    cloud_test::Cloud all;
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec p;
-        for (int a = 0; a < kDim; ++a) p[a] = u(rng);
-        all.pos.push_back(p);
-        all.needs.push_back(u(rng) < 0.7);
-    }
+    cloud_test::Cloud all = cloud_test::randomCloud(n, rng, [&](std::size_t) { return u(rng) < 0.7; });
     const double radius = 0.03;
     PairList pl = cloud_test::search(all, radius);
     std::vector<std::uint32_t> newIndex(n);

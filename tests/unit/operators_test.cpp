@@ -103,15 +103,8 @@ TEST(Operators, NumberDensityOfFullLatticeIsReference) {
 // interleavings vary from one repetition to the next.
 TEST(PairSums, FinishThatMovesParticlesEqualsTwoPasses) {
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
     const std::size_t n = 12000;
-    cloud_test::Cloud c;
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec p;
-        for (int a = 0; a < kDim; ++a) p[a] = u(rng);
-        c.pos.push_back(p);
-        c.needs.push_back(1);
-    }
+    cloud_test::Cloud c = cloud_test::randomCloud(n, rng, [](std::size_t) { return true; });
     const PairList pl = cloud_test::search(c, 0.02);
     const std::vector<Vec>& start = c.pos;
     ASSERT_GT(pl.blocks(), 8u);

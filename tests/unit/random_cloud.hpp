@@ -3,6 +3,7 @@
 // solver keeps them (sorted by cell), for the neighbour and pair-sum tests.
 #include <cmath>
 #include <gtest/gtest.h>
+#include <random>
 #include <vector>
 
 #include "fluid/neighbours.hpp"
@@ -14,6 +15,21 @@ struct Cloud {
     std::vector<Vec> pos;
     std::vector<std::uint8_t> needs;
 };
+
+// n particles at random in the unit square; need(i) says whether particle i
+// needs pairs (asked after its position is drawn).
+template <class Need>
+Cloud randomCloud(std::size_t n, std::mt19937& rng, Need need) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Cloud c;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec p;
+        for (int a = 0; a < kDim; ++a) p[a] = u(rng);
+        c.pos.push_back(p);
+        c.needs.push_back(need(i) ? 1 : 0);
+    }
+    return c;
+}
 
 // The grid of cells of the given size over the unit square, with a margin.
 inline Grid unitSquareGrid(double cell) {
