@@ -104,6 +104,47 @@ void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
     }
 }
 
+// Along axis a the cells of a line are `stride` apart, stride the product of
+// the counts of the axes before a. Along the first axis each line is one
+// contiguous sweep; along the others each run of stride cells at coordinate q
+// takes the runs at q - 1 and q + 1. Both loops vectorise. (Asking each dry
+// wall particle's 3^kDim cells cost 9 reads and index computations per
+// particle, most of them in one thread's share of the particles.)
+void dilateCells(const IVec& cells, std::vector<std::uint8_t>& flags, std::vector<std::uint8_t>& spare) {
+    std::uint8_t* from = flags.data();
+    std::uint8_t* to = spare.data();
+    const auto total = static_cast<std::size_t>(cells.prod());
+    std::size_t stride = 1;
+    for (int a = 0; a < kDim; ++a) {
+        const auto len = static_cast<std::size_t>(cells[a]);
+        if (a == 0) {
+#pragma omp for schedule(static)
+            for (std::size_t l = 0; l < total / len; ++l) {
+                const std::uint8_t* in = from + l * len;
+                std::uint8_t* out = to + l * len;
+                out[0] = in[0] | (len > 1 ? in[1] : 0);
+                for (std::size_t k = 1; k + 1 < len; ++k) out[k] = in[k - 1] | in[k] | in[k + 1];
+                if (len > 1) out[len - 1] = in[len - 2] | in[len - 1];
+            }
+        } else {
+#pragma omp for schedule(static)
+            for (std::size_t r = 0; r < total / stride; ++r) {
+                const std::size_t q = r % len;
+                const std::uint8_t* in = from + r * stride;
+                std::uint8_t* out = to + r * stride;
+                for (std::size_t k = 0; k < stride; ++k)
+                    out[k] = in[k] | (q > 0 ? in[k - stride] : 0) | (q + 1 < len ? in[k + stride] : 0);
+            }
+        }
+        std::swap(from, to);
+        stride *= len;
+    }
+    if (from != flags.data()) {  // an odd number of axes: the result is in spare
+#pragma omp for schedule(static)
+        for (std::size_t c = 0; c < total; ++c) flags[c] = from[c];
+    }
+}
+
 namespace {
 // Calls f(first, last) for the runs of particles that can pair with particle i
 // (index i, in cell c) from ahead of it in the cell order. Along the first axis

@@ -39,6 +39,12 @@ private:
     std::vector<std::uint32_t> rangeBase_;  // per thread + 1: particles in its range of cells
 };
 
+// Inside a parallel region, by every thread (it ends with a barrier): each
+// cell's flag (cells ordered as CellList's, `cells` per axis) becomes 1 when
+// it or one of the cells around it (its 3^kDim block) was flagged. One pass
+// per axis; spare is a buffer of the same size.
+void dilateCells(const IVec& cells, std::vector<std::uint8_t>& flags, std::vector<std::uint8_t>& spare);
+
 // Every pair {i, j} closer than the search radius once, in the row of the
 // lower index i (so index[offset[i] .. offset[i+1]) are all > i), kept when
 // either particle needs it. Each pair term is then computed once and added

@@ -41,10 +41,12 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
         for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = force_[cells_.sorted[k]];
         force_.swap(forceOrder_);
     }
-    // Wall and block particles with no moving fluid in the adjacent cells are
-    // out of reach of every fluid particle this step: they get no pairs.
+    // Wall and block particles with no moving fluid in their cell or the
+    // adjacent ones are out of reach of every fluid particle this step: they
+    // get no pairs.
     const std::size_t nCells = cells_.cellStart.size() - 1;
     wet_.resize(nCells);
+    wetSpare_.resize(nCells);
     needs_.resize(n);
     fluid_.resize(n);
     built_.pos.resize(n);
@@ -55,6 +57,7 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < nCells; ++c)
             wet_[c] = std::any_of(p_.kind.begin() + cells_.cellStart[c], p_.kind.begin() + cells_.cellStart[c + 1], moves);
+        dilateCells(cells_.grid.cells, wet_, wetSpare_);
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             const Kind k = p_.kind[i];
@@ -64,11 +67,7 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
                 need = (*givenNeeds)[cells_.sorted[i]] != 0;
             } else {
                 need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
-                if (!need && boundary) {
-                    const IVec& c = cells_.coord[i];
-                    forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(cells_.grid.cells.array() - 1).matrix(),
-                                 [&](const IVec& q) { need = need || wet_[cells_.cellIndex(q)]; });
-                }
+                if (!need && boundary) need = wet_[cells_.cellIndex(cells_.coord[i])] != 0;
             }
             if (!need && boundary) p_.pressure[i] = p_.numberDensity[i] = 0.0;
             needs_[i] = need ? 1 : 0;

@@ -147,7 +147,7 @@ private:
     std::vector<std::uint8_t> needs_;
     std::vector<std::uint32_t> newIndex_;  // of each particle of the search after a removal
     std::vector<std::uint8_t> fluid_;  // 1 for the particles that the scheme integrates
-    std::vector<std::uint8_t> wet_;
+    std::vector<std::uint8_t> wet_, wetSpare_;  // per cell: moving fluid in it or around it
     std::vector<double> density_;
     std::vector<double> gradFactor_;
     struct alignas(64) MoveMax {  // one per thread, a cache line each

@@ -70,3 +70,38 @@ TEST(Neighbours, CompactionAfterRemovalEqualsSearch) {
     EXPECT_EQ(pl.reach, fresh.reach);
     EXPECT_GT(pl.index.size(), kept.pos.size());
 }
+
+// Each cell flagged when a cell of its 3^kDim block was, cells ordered first
+// axis fastest; thin grids (one cell along an axis) and edges included, at
+// several thread counts.
+TEST(Neighbours, DilatedCellsMatchTheirBlocks) {
+    std::mt19937 rng(7);
+    for (const int nx : {1, 2, 5, 17})
+        for (const int nz : {1, 3, 11})
+            for (const int threads : {1, 2, 3}) {
+                IVec cells = IVec::Constant(nz);
+                cells[0] = nx;
+                const auto total = static_cast<std::size_t>(cells.prod());
+                std::vector<std::uint8_t> flags(total), spare(total);
+                for (auto& f : flags) f = std::bernoulli_distribution(0.08)(rng) ? 1 : 0;
+                const std::vector<std::uint8_t> given = flags;
+                auto index = [&](const IVec& c) {
+                    std::size_t k = 0;
+                    for (int a = kDim - 1; a >= 0; --a) k = k * static_cast<std::size_t>(cells[a]) + static_cast<std::size_t>(c[a]);
+                    return k;
+                };
+#pragma omp parallel num_threads(threads)
+                dilateCells(cells, flags, spare);
+                std::size_t set = 0;
+                forEachIndex(IVec::Zero(), (cells.array() - 1).matrix(), [&](const IVec& c) {
+                    bool any = false;
+                    forEachIndex((c.array() - 1).max(0).matrix(), (c.array() + 1).min(cells.array() - 1).matrix(),
+                                 [&](const IVec& q) { any = any || given[index(q)]; });
+                    ASSERT_EQ(flags[index(c)], any ? 1 : 0) << nx << " x " << nz << " cells, at " << c.transpose();
+                    set += any;
+                });
+                if (total > 50) {
+                    EXPECT_GT(set, 0u);  // the flags hit something
+                }
+            }
+}
