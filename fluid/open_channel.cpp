@@ -60,11 +60,7 @@ double dischargeAt(const Particles& p, double x, double d) {
 
 void OpenChannel::afterStep(Particles& p, double dt) {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
-    // Release the particles that have crossed the end of the buffer.
     const std::size_t before = p.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < before; ++i)
-        if (p.kind[i] == Kind::Inflow && p.pos[i][0] >= bufferEnd) p.kind[i] = Kind::Fluid;
     // A new column enters each time the last one has moved one spacing.
     shift_ += spec_.velocity * dt;
     while (shift_ >= d_) {
@@ -80,12 +76,17 @@ void OpenChannel::afterStep(Particles& p, double dt) {
         crest_ += dt / spec_.controlTime * (spec_.stationBed + spec_.targetDepth - (spec_.stationBed + stationDepth_));
         crest_ = std::max(crest_, spec_.stationBed);
     }
+    // The particles that have crossed the end of the buffer are released,
+    // in the pass that flags the outflow (a pass of its own cost a fork and a
+    // join per step). The new columns are inflow: neither released nor
+    // flagged, and the station's depth counts inflow and fluid alike.
     const std::size_t n = p.size();
     flag_.resize(n);
     bool any = false;
 #pragma omp parallel for schedule(static) reduction(|| : any)
     for (std::size_t i = 0; i < n; ++i) {
         const Vec& x = p.pos[i];
+        if (i < before && p.kind[i] == Kind::Inflow && x[0] >= bufferEnd) p.kind[i] = Kind::Fluid;
         const bool out = p.kind[i] == Kind::Fluid &&
                          (x[0] > spec_.outletX || (level && x[0] > spec_.sinkX0 && x[0] < spec_.sinkX1 && x[kUp] > crest_));
         flag_[i] = out ? 1 : 0;
