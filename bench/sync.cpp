@@ -18,7 +18,7 @@ void ForkJoin(benchmark::State& state) {
     benchmark::DoNotOptimize(sink);
 }
 
-// 1000 barriers per region, so the region's own fork and join add 0.3%.
+// 1000 barriers per region, so the region's own fork and join add about 0.2%.
 void Barrier(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(0));
     constexpr int kPerRegion = 1000;

@@ -6,9 +6,9 @@ The VM's speed drifts within minutes (docs/benchmarks.md): figures of two
 builds compare only when they are timed in the same rounds, and a speed-up
 only when both thread counts are timed seconds apart.
 
-The two vCPUs of the VM do not always run at the same speed (one was 1.47x
-slower than the other for hours in session 7), and then no code reaches a
-speed-up of 2 over the faster one. With --cores, each round also times the
+The two vCPUs of the VM do not always run at the same speed (in session 7
+one ran 1.47x slower than the other for a while, then they swapped), and
+then no code reaches a speed-up of 2 over the faster one. With --cores, each round also times the
 1-thread runs pinned to each CPU in turn (taskset), and the table gives each
 CPU's throughput and the parallel efficiency: the 2-thread throughput over
 the sum of the two CPUs' 1-thread throughputs. On two equal cores, twice the
