@@ -22,7 +22,7 @@ namespace emps {
 template <class G = NoFinish>
 void numberDensities(const PairList& pl, const Vec* __restrict pos, double re, std::vector<double>& n,
                      std::vector<double>& gradFactor, PairSums<double>& sums, G finish = {}) {
-    gradFactor.resize(pl.index.size());
+    gradFactor.resize(pl.index.size());  // inside a region, already sized (Solver::prepareSums): no write
     double* __restrict gf = gradFactor.data();
     const std::uint32_t* idx = pl.index.data();
     const PairKernel k(re);

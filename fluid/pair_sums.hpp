@@ -35,44 +35,60 @@ public:
     // With weights(i, s0, s1, w), which fills w[s - s0] for a run of row i's
     // pairs (pair_weights.hpp: two at a time), the pair term is
     // pair(i, j, s, w[s - s0], toI, toJ).
+    // Outside a parallel region, run() opens one. Inside one, run() is the
+    // calling thread's part only, with no barrier at the end, and prepare()
+    // must have been called for it before the region (at one thread a
+    // region is not active, and run() prepares and opens its own).
     template <class F, class G = NoFinish, class W = NoWeights>
     void run(const PairList& pl, std::vector<T>& out, const T zero, F pair, G finish = {}, W weights = {}) {
-        const std::size_t nb = pl.blocks();
+        if (inParallel()) {
+            team(pl, out, zero, pair, finish, weights);
+            return;
+        }
+        prepare(pl, out);
+#pragma omp parallel
+        team(pl, out, zero, pair, finish, weights);
+    }
+
+    // The totals sized and the blocks' claims reset for one run() over pl.
+    void prepare(const PairList& pl, std::vector<T>& out) {
         out.resize(pl.rows());
-        halo_.resize(nb);
+        halo_.resize(pl.blocks());
         findDependencies(pl);
-        claims_.reset(nb, threadCount());
+        claims_.reset(pl.blocks(), threadCount());
+    }
+
+private:
+    // By every thread of the region. Blocks are shared with stealing
+    // (parallel.hpp): a block's cost is not its pair count alone, and a VM
+    // core is at times slower than the other. A block is completed as soon as
+    // it and the blocks whose pairs reach into it are summed, by the first
+    // thread free to do it: no barrier between the sums and the finish, and
+    // the finish is shared as the sums are (with one pass after a barrier,
+    // the thread holding the fluid rows took up to half as long again as the
+    // other).
+    template <class F, class G, class W>
+    void team(const PairList& pl, std::vector<T>& out, const T zero, F pair, G finish, W weights) {
+        const std::size_t nb = pl.blocks();
         auto ready = [&](std::size_t c) {
             for (std::size_t b = firstDep_[c]; b <= c; ++b)
                 if (!claims_.summed(b)) return false;
             return true;
         };
-#pragma omp parallel
-        {
-            // Blocks are shared with stealing (parallel.hpp): a block's cost
-            // is not its pair count alone, and a VM core is at times slower
-            // than the other. A block is completed as soon as it and the
-            // blocks whose pairs reach into it are summed, by the first thread
-            // free to do it: no barrier between the sums and the finish, and
-            // the finish is shared as the sums are (with one pass after a
-            // barrier, the thread holding the fluid rows took up to half as
-            // long again as the other).
-            const int thread = threadIndex();
-            claims_.run([&](std::size_t b) {
-                sumBlock(pl, b, out, zero, pair, weights);
-                claims_.markSummed(b);
-                for (std::size_t c = b; c <= b + 1 && c < nb; ++c)
-                    if (ready(c) && claims_.claimCompletion(c)) completeBlock(pl, c, out, finish, thread);
-            });
-            for (std::size_t c = 0; c < nb; ++c) {
-                if (!claims_.claimCompletion(c)) continue;
-                while (!ready(c)) spinPause();  // the blocks it waits for are being summed
-                completeBlock(pl, c, out, finish, thread);
-            }
+        const int thread = threadIndex();
+        claims_.run([&](std::size_t b) {
+            sumBlock(pl, b, out, zero, pair, weights);
+            claims_.markSummed(b);
+            for (std::size_t c = b; c <= b + 1 && c < nb; ++c)
+                if (ready(c) && claims_.claimCompletion(c)) completeBlock(pl, c, out, finish, thread);
+        });
+        for (std::size_t c = 0; c < nb; ++c) {
+            if (!claims_.claimCompletion(c)) continue;
+            while (!ready(c)) spinPause();  // the blocks it waits for are being summed
+            completeBlock(pl, c, out, finish, thread);
         }
     }
 
-private:
     // The pair term and the finish come by value: their captures are then
     // locals that stay in registers (through a reference they were loaded
     // again for every pair, +4% of a step).

@@ -36,6 +36,15 @@ inline int teamSize() {
 #endif
 }
 
+// Inside an active parallel region (one of more than one thread).
+inline bool inParallel() {
+#ifdef _OPENMP
+    return omp_in_parallel() != 0;
+#else
+    return false;
+#endif
+}
+
 // Inside a spin-wait: tells the core that this is one (x86: pause).
 inline void spinPause() {
 #if defined(__x86_64__) || defined(__i386__)

@@ -188,11 +188,10 @@ void Solver::resumePairs(const SearchState& search) {
 // (m = rho0 d^dim). The prediction of particle i runs as soon as its
 // Laplacian is complete, in the viscous sum's parallel region: a pass of its
 // own cost a fork and a join per step, ~4% of a step at 2 threads.
-Solver::Moves Solver::viscosityAndPredict() {
+// Outside a parallel region, or inside one by every thread (step()).
+void Solver::viscosityAndPredict() {
     const std::size_t n = p_.size();
     const double nu = prm_.viscosity, dt = prm_.dt;
-    if (prm_.boundaryForces) force_.assign(n, Vec::Zero());
-    moveMax_.assign(static_cast<std::size_t>(threadCount()), MoveMax{});
     // The largest |u*|^2 and squared displacement since the search go to the
     // calling thread's slot.
     auto advance = [&](std::uint32_t i, const Vec& acc, int thread) {
@@ -213,20 +212,28 @@ Solver::Moves Solver::viscosityAndPredict() {
                        advance(i, prm_.gravity + nu * lap, thread);
                    });
     } else {
-#pragma omp parallel
-        {
+        auto gravityOnly = [&] {
             const int thread = threadIndex();
 #pragma omp for schedule(static)
             for (std::size_t i = 0; i < n; ++i) advance(static_cast<std::uint32_t>(i), prm_.gravity, thread);
+        };
+        if (inParallel()) {
+            gravityOnly();  // the loop is shared by the enclosing region's threads
+        } else {
+#pragma omp parallel
+            gravityOnly();
         }
     }
+}
+
+Solver::Moves Solver::predictedMoves() const {
     MoveMax all;
     for (const MoveMax& m : moveMax_) {
         all.speed2 = std::max(all.speed2, m.speed2);
         all.shift2 = std::max(all.shift2, m.shift2);
     }
     // A square root per step, not per particle: the same value.
-    return {dt * std::sqrt(all.speed2), std::sqrt(all.shift2)};
+    return {prm_.dt * std::sqrt(all.speed2), std::sqrt(all.shift2)};
 }
 
 // Step 2: number density and pressure at r* (paper eqs. 8-10), for the
@@ -247,9 +254,8 @@ void Solver::densityAndPressure() {
 // for the next step's reusePairs.
 void Solver::pressureGradientAndCorrect() {
     const double dt = prm_.dt, rho0 = prm_.density, vol = std::pow(prm_.spacing, kDim);
-    endMax_.assign(static_cast<std::size_t>(threadCount()), MoveMax{});
     pressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(), ref_, pairSum_,
-                      vecSums_, [&](std::uint32_t i, const Vec& grad, int thread) {
+                      gradSums_, [&](std::uint32_t i, const Vec& grad, int thread) {
                           if (fluid_[i]) {
                               const Vec du = -dt / rho0 * grad;
                               p_.vel[i] += du;
@@ -263,20 +269,53 @@ void Solver::pressureGradientAndCorrect() {
                           double& m = endMax_[static_cast<std::size_t>(thread)].shift2;
                           if (d2 > m) m = d2;
                       });
-    double m2 = 0.0;
-    for (const MoveMax& m : endMax_) m2 = std::max(m2, m.shift2);
-    endShift_ = std::sqrt(m2);
 }
 
+// What the sums and the finishes of one step share, set before their
+// parallel regions: the per-thread maxima, the boundary forces, the sums'
+// sizes and claims.
+void Solver::prepareSums() {
+    if (prm_.boundaryForces) force_.assign(p_.size(), Vec::Zero());
+    moveMax_.assign(static_cast<std::size_t>(threadCount()), MoveMax{});
+    endMax_.assign(static_cast<std::size_t>(threadCount()), MoveMax{});
+    vecSums_.prepare(pl_, pairSum_);
+    scalarSums_.prepare(pl_, density_);
+    gradSums_.prepare(pl_, pairSum_);
+    gradFactor_.resize(pl_.index.size());  // numberDensities' own resize is then no write
+}
+
+// Steps 1-3 in one parallel region while the pairs hold at r*: two barriers
+// instead of two forks and joins (a fork and join costs 2.9 us at 2 threads
+// on the benchmark VM, a barrier 1.4 us). The density needs every pair
+// within r_e at r*: past half the skin, every thread leaves the region, and
+// the search and steps 2-3 run in regions of their own.
 void Solver::step() {
     force_.clear();  // refilled below when asked, so a search after the prediction reorders only this step's viscous part
     if (!reusePairs()) buildLists();
-    const Moves moves = viscosityAndPredict();
-    lastMaxMove_ = moves.step;
-    // The density needs every pair within r_e at r*: past half the skin, search again there.
-    if (pastHalfSkin(moves.sinceSearch)) buildLists();
-    densityAndPressure();
-    pressureGradientAndCorrect();
+    prepareSums();
+    bool searchDue = false;
+#pragma omp parallel
+    {
+        viscosityAndPredict();
+#pragma omp barrier
+        const bool due = pastHalfSkin(predictedMoves().sinceSearch);  // the same in every thread
+        if (!due) {
+            densityAndPressure();
+#pragma omp barrier
+            pressureGradientAndCorrect();
+        }
+#pragma omp master
+        searchDue = due;
+    }
+    lastMaxMove_ = predictedMoves().step;
+    if (searchDue) {
+        buildLists();
+        densityAndPressure();
+        pressureGradientAndCorrect();
+    }
+    double m2 = 0.0;
+    for (const MoveMax& m : endMax_) m2 = std::max(m2, m.shift2);
+    endShift_ = std::sqrt(m2);
     if (prm_.aids.collision) collide();
     if (prm_.aids.shifting) shift();
     if (prm_.aids.collision || prm_.aids.shifting) endShift_ = -1.0;

@@ -116,7 +116,9 @@ private:
         double step;         // largest |dt u*| of this prediction
         double sinceSearch;  // largest distance from the position at the last search
     };
-    Moves viscosityAndPredict();
+    void prepareSums();
+    void viscosityAndPredict();
+    Moves predictedMoves() const;
     void densityAndPressure();
     void pressureGradientAndCorrect();
     std::optional<Fault> wallPenetration() const;
@@ -166,6 +168,7 @@ private:
     std::vector<Vec> forceOrder_;
     PairSums<double> scalarSums_;
     PairSums<Vec> vecSums_;
+    PairSums<Vec> gradSums_;  // the gradient's, prepared with the viscous sum's before their shared region
     using ShiftSums = Eigen::Matrix<double, kDim + 2, 1>;
     std::vector<ShiftSums> shiftTotals_;
     PairSums<ShiftSums> shiftSums_;

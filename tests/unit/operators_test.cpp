@@ -136,3 +136,45 @@ TEST(PairSums, FinishThatMovesParticlesEqualsTwoPasses) {
     }
     omp_set_num_threads(saved);
 }
+
+// Inside a caller's parallel region (prepared before it), run() is each
+// thread's part: two sums in one region, a barrier between them, give the
+// bits of two sums with regions of their own, at any thread count.
+TEST(PairSums, RunInsideARegionEqualsRunsOfTheirOwn) {
+    std::mt19937 rng(5);
+    const std::size_t n = 6000;
+    cloud_test::Cloud c = cloud_test::randomCloud(n, rng, [](std::size_t) { return true; });
+    const PairList pl = cloud_test::search(c, 0.02);
+    auto term = [](const Vec* pos) {
+        return [pos](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& ti, Vec& tj) {
+            const Vec r = pos[j] - pos[i];
+            const Vec t = (1.0 / (1e-4 + r.squaredNorm())) * r;
+            ti += t;
+            tj -= t;
+        };
+    };
+    const double step = 1e-7;
+    auto move = [step](Vec* p) { return [p, step](std::uint32_t i, const Vec& t) { p[i] += step * t; }; };
+    std::vector<Vec> expected = c.pos, totals;
+    PairSums<Vec> first, second;
+    first.run(pl, totals, Vec::Zero(), term(expected.data()), move(expected.data()));
+    second.run(pl, totals, Vec::Zero(), term(expected.data()), move(expected.data()));
+
+    const int saved = threadCount();
+    for (int threads : {1, 2, 3, 7}) {
+        omp_set_num_threads(threads);
+        std::vector<Vec> pos = c.pos, out;
+        first.prepare(pl, out);
+        second.prepare(pl, out);
+#pragma omp parallel
+        {
+            first.run(pl, out, Vec::Zero(), term(pos.data()), move(pos.data()));
+#pragma omp barrier
+            second.run(pl, out, Vec::Zero(), term(pos.data()), move(pos.data()));
+        }
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < n; ++i) differ += pos[i] != expected[i];
+        EXPECT_EQ(differ, 0u) << threads << " threads";
+    }
+    omp_set_num_threads(saved);
+}
