@@ -42,6 +42,21 @@ Lattice makeLattice(double d, double re, int m) {
     buildPairs(cl, L.pos, L.all, re, L.pl);
     return L;
 }
+// A pair term that reads the particles' positions (which a finish may move):
+// each pair pushes its particles apart.
+auto pairPush(const Vec* pos) {
+    return [pos](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& ti, Vec& tj) {
+        const Vec r = pos[j] - pos[i];
+        const Vec t = (1.0 / (1e-4 + r.squaredNorm())) * r;
+        ti += t;
+        tj -= t;
+    };
+}
+
+// The finish that moves particle i by step times its total.
+auto moveBy(Vec* pos, double step) {
+    return [pos, step](std::uint32_t i, const Vec& t) { pos[i] += step * t; };
+}
 }  // namespace
 
 // On a full lattice the sums are exact for these fields (the lattice is
@@ -108,18 +123,10 @@ TEST(PairSums, FinishThatMovesParticlesEqualsTwoPasses) {
     const PairList pl = cloud_test::search(c, 0.02);
     const std::vector<Vec>& start = c.pos;
     ASSERT_GT(pl.blocks(), 8u);
-    auto term = [](const Vec* pos) {
-        return [pos](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& ti, Vec& tj) {
-            const Vec r = pos[j] - pos[i];
-            const Vec t = (1.0 / (1e-4 + r.squaredNorm())) * r;
-            ti += t;
-            tj -= t;
-        };
-    };
     const double step = 1e-7;
     std::vector<Vec> expected = start, totals;
     PairSums<Vec> sums;
-    sums.run(pl, totals, Vec::Zero(), term(expected.data()));
+    sums.run(pl, totals, Vec::Zero(), pairPush(expected.data()));
     for (std::size_t i = 0; i < n; ++i) expected[i] += step * totals[i];
 
     const int saved = threadCount();
@@ -128,7 +135,7 @@ TEST(PairSums, FinishThatMovesParticlesEqualsTwoPasses) {
         for (int rep = 0; rep < 10; ++rep) {
             std::vector<Vec> pos = start;
             Vec* p = pos.data();
-            sums.run(pl, totals, Vec::Zero(), term(p), [p, step](std::uint32_t i, const Vec& t) { p[i] += step * t; });
+            sums.run(pl, totals, Vec::Zero(), pairPush(p), moveBy(p, step));
             std::size_t differ = 0;
             for (std::size_t i = 0; i < n; ++i) differ += pos[i] != expected[i];
             ASSERT_EQ(differ, 0u) << threads << " threads, repetition " << rep;
@@ -145,20 +152,11 @@ TEST(PairSums, RunInsideARegionEqualsRunsOfTheirOwn) {
     const std::size_t n = 6000;
     cloud_test::Cloud c = cloud_test::randomCloud(n, rng, [](std::size_t) { return true; });
     const PairList pl = cloud_test::search(c, 0.02);
-    auto term = [](const Vec* pos) {
-        return [pos](std::uint32_t i, std::uint32_t j, std::uint32_t, Vec& ti, Vec& tj) {
-            const Vec r = pos[j] - pos[i];
-            const Vec t = (1.0 / (1e-4 + r.squaredNorm())) * r;
-            ti += t;
-            tj -= t;
-        };
-    };
     const double step = 1e-7;
-    auto move = [step](Vec* p) { return [p, step](std::uint32_t i, const Vec& t) { p[i] += step * t; }; };
     std::vector<Vec> expected = c.pos, totals;
     PairSums<Vec> first, second;
-    first.run(pl, totals, Vec::Zero(), term(expected.data()), move(expected.data()));
-    second.run(pl, totals, Vec::Zero(), term(expected.data()), move(expected.data()));
+    first.run(pl, totals, Vec::Zero(), pairPush(expected.data()), moveBy(expected.data(), step));
+    second.run(pl, totals, Vec::Zero(), pairPush(expected.data()), moveBy(expected.data(), step));
 
     const int saved = threadCount();
     for (int threads : {1, 2, 3, 7}) {
@@ -168,9 +166,9 @@ TEST(PairSums, RunInsideARegionEqualsRunsOfTheirOwn) {
         second.prepare(pl, out);
 #pragma omp parallel
         {
-            first.run(pl, out, Vec::Zero(), term(pos.data()), move(pos.data()));
+            first.run(pl, out, Vec::Zero(), pairPush(pos.data()), moveBy(pos.data(), step));
 #pragma omp barrier
-            second.run(pl, out, Vec::Zero(), term(pos.data()), move(pos.data()));
+            second.run(pl, out, Vec::Zero(), pairPush(pos.data()), moveBy(pos.data(), step));
         }
         std::size_t differ = 0;
         for (std::size_t i = 0; i < n; ++i) differ += pos[i] != expected[i];
