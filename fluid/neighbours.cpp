@@ -108,7 +108,7 @@ void CellList::build(const Grid& g, const std::vector<Vec>& pos) {
 // the counts of the axes before a. Along the first axis each line is one
 // contiguous sweep; along the others each run of stride cells at coordinate q
 // takes the runs at q - 1 and q + 1. Both loops vectorise. (Asking each dry
-// wall particle's 3^kDim cells cost 9 reads and index computations per
+// wall particle's 3^kDim cells cost as many reads and index computations per
 // particle, most of them in one thread's share of the particles.)
 void dilateCells(const IVec& cells, std::vector<std::uint8_t>& flags, std::vector<std::uint8_t>& spare) {
     std::uint8_t* from = flags.data();
