@@ -35,10 +35,6 @@ void OpenChannel::initialise(Particles& p) const {
     p.reserve(p.size() * 3 + 1024);
 }
 
-namespace {
-bool isWater(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
-}  // namespace
-
 // The open channel's passes run every step, and serial they held the other
 // thread idle for 2% of a drop-jet run; their results are counts and flags,
 // the same at any thread count.

@@ -26,59 +26,32 @@ void compact(std::vector<T>& field, const std::vector<std::uint8_t>& flag) {
 }  // namespace
 
 void Particles::reserve(std::size_t n) {
-    pos.reserve(n);
-    vel.reserve(n);
-    pressure.reserve(n);
-    numberDensity.reserve(n);
-    kind.reserve(n);
-    id.reserve(n);
-    body.reserve(n);
+    forEachField(*this, [&](FieldInfo, auto& field) { field.reserve(n); });
 }
 
 void Particles::add(const Vec& p, const Vec& v, Kind k, std::int32_t bodyIndex) {
-    pos.push_back(p);
-    vel.push_back(v);
-    pressure.push_back(0.0);
-    numberDensity.push_back(0.0);
-    kind.push_back(k);
-    id.push_back(nextId++);
-    body.push_back(bodyIndex);
+    const auto values = std::make_tuple(p, v, 0.0, 0.0, k, nextId++, bodyIndex);
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+        (std::get<I>(fields()).push_back(std::get<I>(values)), ...);
+    }(std::make_index_sequence<kFields.size()>{});
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& order, Particles& spare) {
-    shape(spare.pos, pos);
-    shape(spare.vel, vel);
-    shape(spare.pressure, pressure);
-    shape(spare.numberDensity, numberDensity);
-    shape(spare.kind, kind);
-    shape(spare.id, id);
-    shape(spare.body, body);
+    forEachFieldPair(spare, *this, [](auto& to, const auto& from) { shape(to, from); });
     // Every field in one pass: one fork and join, each particle's fields read together.
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < order.size(); ++i) {
         const std::uint32_t k = order[i];
-        spare.pos[i] = pos[k];
-        spare.vel[i] = vel[k];
-        spare.pressure[i] = pressure[k];
-        spare.numberDensity[i] = numberDensity[k];
-        spare.kind[i] = kind[k];
-        spare.id[i] = id[k];
-        spare.body[i] = body[k];
+        forEachFieldPair(spare, *this, [&](auto& to, const auto& from) { to[i] = from[k]; });
     }
-    pos.swap(spare.pos);
-    vel.swap(spare.vel);
-    pressure.swap(spare.pressure);
-    numberDensity.swap(spare.numberDensity);
-    kind.swap(spare.kind);
-    id.swap(spare.id);
-    body.swap(spare.body);
+    forEachFieldPair(*this, spare, [](auto& a, auto& b) { a.swap(b); });
 }
 
-// The fields are compacted side by side, each in place, in order (serial,
-// this held the other thread idle for 2% of a drop-jet run).
+// The fields are compacted side by side, each in place, in order: a serial
+// compaction would hold the other threads idle.
 std::size_t Particles::removeFlagged(const std::vector<std::uint8_t>& flag) {
     const std::size_t before = size();
-    sideBySide([&](auto& field) { compact(field, flag); }, pos, vel, pressure, numberDensity, id, body, kind);
+    std::apply([&](auto&... field) { sideBySide([&](auto& f) { compact(f, flag); }, field...); }, fields());
     return before - size();
 }
 

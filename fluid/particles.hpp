@@ -1,6 +1,9 @@
 #pragma once
 // Particle state as a structure of arrays: one contiguous array per field.
+#include <array>
 #include <cstdint>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "fluid/dim.hpp"
@@ -12,6 +15,17 @@ namespace emps {
 // rigidly with a body (coupling/); Inflow is fluid whose velocity is imposed
 // (the inflow buffer) and which turns into Fluid when it leaves the buffer.
 enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2, Block = 3, Inflow = 4 };
+// The particles the momentum equation integrates.
+constexpr bool isFluid(Kind k) { return k == Kind::Fluid; }
+// Water in the wide sense: particles that move through the fixed boundaries.
+constexpr bool isWater(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
+
+// The per-particle fields, by the names the output and checkpoint files give
+// them. inFrames: written to every output frame (body is only in checkpoints).
+struct FieldInfo {
+    const char* name;
+    bool inFrames;
+};
 
 struct Particles {
     std::vector<Vec> pos;
@@ -21,6 +35,13 @@ struct Particles {
     std::vector<Kind> kind;
     std::vector<std::int64_t> id;    // stable across reordering, inflow and outflow
     std::vector<std::int32_t> body;  // owning block for Kind::Block, else -1
+
+    // The one list of fields: every pass over all of them iterates it (forEachField).
+    static constexpr std::array<FieldInfo, 7> kFields = {{{"position", true}, {"velocity", true}, {"pressure", true},
+                                                          {"number_density", true}, {"kind", true}, {"id", true},
+                                                          {"body", false}}};
+    auto fields() { return std::tie(pos, vel, pressure, numberDensity, kind, id, body); }
+    auto fields() const { return std::tie(pos, vel, pressure, numberDensity, kind, id, body); }
 
     std::size_t size() const { return pos.size(); }
     void reserve(std::size_t n);
@@ -36,5 +57,20 @@ struct Particles {
 
     std::int64_t nextId = 0;
 };
+
+// f(info, field) for every field of p, in the order of Particles::kFields.
+template <class P, class F>
+void forEachField(P& p, F&& f) {
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+        (f(Particles::kFields[I], std::get<I>(p.fields())), ...);
+    }(std::make_index_sequence<Particles::kFields.size()>{});
+}
+// f(a's field, b's field) for every field, pairwise.
+template <class A, class B, class F>
+void forEachFieldPair(A& a, B& b, F&& f) {
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+        (f(std::get<I>(a.fields()), std::get<I>(b.fields())), ...);
+    }(std::make_index_sequence<Particles::kFields.size()>{});
+}
 
 }  // namespace emps

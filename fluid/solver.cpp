@@ -12,16 +12,11 @@
 
 namespace emps {
 
-namespace {
-bool integrates(Kind k) { return k == Kind::Fluid; }
-// Fluid in the wide sense: particles that move through the fixed boundaries.
-bool moves(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
-}  // namespace
-
 Solver::Solver(const FluidParams& params, Particles particles, const Box& domain)
     : prm_(params), p_(std::move(particles)), domain_(domain) {
     if (!(prm_.spacing > 0.0) || !(prm_.dt > 0.0)) throw std::invalid_argument("spacing and dt must be > 0");
-    re_ = prm_.influenceRatio * prm_.spacing;
+    res_ = Resolution::of(prm_.spacing, prm_.influenceRatio);
+    re_ = res_.re;
     ref_ = referenceValues(prm_.spacing, re_);
     grid_.cell = re_ * (1.0 + prm_.skin);
     grid_.origin = domain_.lo - Vec::Constant(grid_.cell);
@@ -56,7 +51,7 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
     {
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < nCells; ++c)
-            wet_[c] = std::any_of(p_.kind.begin() + cells_.cellStart[c], p_.kind.begin() + cells_.cellStart[c + 1], moves);
+            wet_[c] = std::any_of(p_.kind.begin() + cells_.cellStart[c], p_.kind.begin() + cells_.cellStart[c + 1], isWater);
         dilateCells(cells_.grid.cells, wet_, wetSpare_);
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
@@ -66,12 +61,12 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
             if (givenNeeds) {
                 need = (*givenNeeds)[cells_.sorted[i]] != 0;
             } else {
-                need = moves(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
+                need = isWater(k) || (!prm_.skipDryWalls && k != Kind::Dummy);
                 if (!need && boundary) need = wet_[cells_.cellIndex(cells_.coord[i])] != 0;
             }
             if (!need && boundary) p_.pressure[i] = p_.numberDensity[i] = 0.0;
             needs_[i] = need ? 1 : 0;
-            fluid_[i] = integrates(k) ? 1 : 0;
+            fluid_[i] = isFluid(k) ? 1 : 0;
             built_.pos[i] = p_.pos[i];  // where, and which, the particles are at this search
             built_.id[i] = p_.id[i];
             built_.kind[i] = k;
@@ -90,7 +85,7 @@ bool Solver::sameParticlesAsSearch() const { return built_.id == p_.id && built_
 namespace {
 // An inflow particle released into the flow keeps its pairs: both kinds move
 // and need pairs, and only the integration (fluid_) differs.
-bool sameRole(Kind a, Kind b) { return a == b || (moves(a) && moves(b)); }
+bool sameRole(Kind a, Kind b) { return a == b || (isWater(a) && isWater(b)); }
 }  // namespace
 
 // At the start of every step: the conditions above in one parallel pass. Two
@@ -121,7 +116,7 @@ bool Solver::reusePairs() {
 void Solver::adoptKinds() {
     for (std::size_t i = 0; i < p_.size(); ++i) {
         built_.kind[i] = p_.kind[i];
-        fluid_[i] = integrates(p_.kind[i]) ? 1 : 0;
+        fluid_[i] = isFluid(p_.kind[i]) ? 1 : 0;
     }
 }
 
@@ -197,15 +192,15 @@ void Solver::viscosityAndPredict() {
     auto advance = [&](std::uint32_t i, const Vec& acc, int thread) {
         MoveMax& m = moveMax_[static_cast<std::size_t>(thread)];
         const Kind k = p_.kind[i];
-        if (integrates(k)) p_.vel[i] += dt * acc;
-        if (integrates(k) || k == Kind::Inflow) {
+        if (isFluid(k)) p_.vel[i] += dt * acc;
+        if (isWater(k)) {
             p_.pos[i] += dt * p_.vel[i];
             m.speed2 = std::max(m.speed2, p_.vel[i].squaredNorm());
         }
         m.shift2 = std::max(m.shift2, (p_.pos[i] - built_.pos[i]).squaredNorm());
     };
     if (nu > 0.0) {
-        const double mass = prm_.density * std::pow(prm_.spacing, kDim);
+        const double mass = prm_.density * res_.volume;
         laplacians(pl_, p_.pos.data(), p_.vel.data(), fluid_.data(), ref_, re_, pairSum_, vecSums_,
                    [&](std::uint32_t i, const Vec& lap, int thread) {
                        if (!fluid_[i] && prm_.boundaryForces) force_[i] = mass * nu * lap;
@@ -253,7 +248,7 @@ void Solver::densityAndPressure() {
 // distance from its position at the search is measured where it is final,
 // for the next step's reusePairs.
 void Solver::pressureGradientAndCorrect() {
-    const double dt = prm_.dt, rho0 = prm_.density, vol = std::pow(prm_.spacing, kDim);
+    const double dt = prm_.dt, rho0 = prm_.density, vol = res_.volume;
     pressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(), ref_, pairSum_,
                       gradSums_, [&](std::uint32_t i, const Vec& grad, int thread) {
                           if (fluid_[i]) {

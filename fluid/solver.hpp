@@ -8,6 +8,7 @@
 #include "fluid/neighbours.hpp"
 #include "fluid/pair_sums.hpp"
 #include "fluid/particles.hpp"
+#include "fluid/resolution.hpp"
 
 namespace emps {
 
@@ -75,6 +76,7 @@ public:
     }
     const FluidParams& params() const { return prm_; }
     const Reference& reference() const { return ref_; }
+    const Resolution& resolution() const { return res_; }
     double re() const { return re_; }
     double time() const { return time_; }
     long steps() const { return steps_; }
@@ -130,6 +132,7 @@ private:
     Particles p_;
     Box domain_;
     Reference ref_;
+    Resolution res_;
     double re_ = 0.0;
     double time_ = 0.0;
     long steps_ = 0;

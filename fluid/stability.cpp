@@ -8,10 +8,6 @@
 
 namespace emps {
 
-namespace {
-bool isFluid(Kind k) { return k == Kind::Fluid; }
-}  // namespace
-
 // Pairs closer than alpha d that still approach get the normal part of their
 // relative velocity reversed with restitution e, as in a collision of equal
 // masses (fluid-fluid: each takes half) or against a fixed or rigidly moved
