@@ -30,6 +30,8 @@ add_subdirectory(fluid)
 add_subdirectory(rigid)
 add_subdirectory(coupling)
 add_subdirectory(cases)
+add_subdirectory(diagnostics)
+add_subdirectory(sim)
 add_subdirectory(app)
 add_subdirectory(bench)
 

@@ -1,23 +1,17 @@
 #pragma once
-// Checkpoints: everything a run needs to continue bit for bit (particles,
-// clocks, inflow/outflow, blocks and Bullet bodies, metrics' running sums,
-// the frames written). The scheme uses no random numbers, so there are no
-// seeds to keep.
+// Checkpoints: a simulation's state (sim/state.hpp) and the run's own
+// bookkeeping (the case it was written with, the thread count, the frames
+// written), in one HDF5 file.
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "coupling/blocks.hpp"
-#include "fluid/particles.hpp"
+#include "sim/state.hpp"
 
 namespace emps {
 
 struct Checkpoint {
-    Particles particles;
-    double time = 0;
-    long steps = 0;
-    nlohmann::json state;  // everything else, by owner ("solver", "channel", "blocks", ...)
-    std::vector<Vec> searchPositions;  // the solver's last pair search (Solver::resumePairs)
-    std::vector<std::uint8_t> searchNeeds;
+    SimState sim;
+    nlohmann::json run;  // the run's keys: "case", "threads", "frame_times", "frame_counts"
 };
 
 // dir/checkpoint.h5, written to a temporary and renamed over the old one: an
@@ -26,8 +20,5 @@ void writeCheckpoint(const std::string& dir, const Checkpoint& c);
 // Throws CaseError when dir holds no checkpoint.
 Checkpoint readCheckpoint(const std::string& dir);
 std::string checkpointPath(const std::string& dir);
-// The blocks' part of a checkpoint (poses, velocities, loads, histories).
-nlohmann::json blocksToJson(const BlockCoupling::State& s);
-BlockCoupling::State blocksFromJson(const nlohmann::json& j);
 
 }  // namespace emps

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
-#include "fluid/dim.hpp"
 
 namespace emps::h5 {
 
@@ -38,6 +37,7 @@ template void read(hid_t, const char*, hid_t, std::vector<Vec>&, std::size_t);
 template void read(hid_t, const char*, hid_t, std::vector<std::uint8_t>&, std::size_t);
 template void read(hid_t, const char*, hid_t, std::vector<std::int32_t>&, std::size_t);
 template void read(hid_t, const char*, hid_t, std::vector<std::int64_t>&, std::size_t);
+template void read(hid_t, const char*, hid_t, std::vector<Kind>&, std::size_t);
 
 void attrDoubles(hid_t obj, const std::string& name, const std::vector<double>& v) {
     const hsize_t n = v.size();

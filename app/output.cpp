@@ -91,13 +91,9 @@ void FrameWriter::write(const Particles& p, double time, long step) {
     const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
     const hsize_t n = p.size();
-    h5::write(g, "position", H5T_NATIVE_DOUBLE, p.pos.data()->data(), n, kDim);
-    h5::write(g, "velocity", H5T_NATIVE_DOUBLE, p.vel.data()->data(), n, kDim);
-    h5::write(g, "pressure", H5T_NATIVE_DOUBLE, p.pressure.data(), n, 1);
-    h5::write(g, "number_density", H5T_NATIVE_DOUBLE, p.numberDensity.data(), n, 1);
-    static_assert(sizeof(Kind) == 1);
-    h5::write(g, "kind", H5T_NATIVE_UINT8, reinterpret_cast<const std::uint8_t*>(p.kind.data()), n, 1);
-    h5::write(g, "id", H5T_NATIVE_INT64, p.id.data(), n, 1);
+    forEachField(p, [&](FieldInfo info, const auto& field) {
+        if (info.inFrames) h5::writeField(g, info.name, field);
+    });
     attrDoubles(g, "time", {time});
     attrDoubles(g, "step", {static_cast<double>(step)});
     H5Gclose(g);

@@ -1,11 +1,12 @@
 #pragma once
-// Runs a scene: the time loop, output at output times, metrics, faults.
+// Runs a scene: the simulation (sim/) in a loop of output, checkpoints,
+// signals, progress and the summary.
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
-#include "app/metrics.hpp"
+#include "diagnostics/metrics.hpp"
 #include "cases/scene.hpp"
 
 namespace emps {

@@ -1,16 +1,49 @@
-// The drop-jet scene (SPEC.md, paper section 3): an upstream channel whose bed
-// is step_height above the downstream bed, a vertical drop at x = 0, and an
-// outlet at the downstream end held by a sill or by a tailwater-level outlet.
+// The drop-jet scene (docs/scheme.md, the paper's section 3): an upstream
+// channel whose bed is step_height above the downstream bed, a vertical drop
+// at x = 0, and an outlet at the downstream end held by a sill or by a
+// tailwater-level outlet.
 #include <cmath>
 #include <fmt/format.h>
 
-#include "cases/case_file.hpp"
-#include "cases/scene.hpp"
+#include "cases/builders.hpp"
 
 namespace emps {
 
+namespace {
+// An x range [x0, x1] from a two-number key, with a default.
+void readRange(const CaseReader& in, const std::string& key, double& x0, double& x1) {
+    if (!in.has(key)) return;
+    const auto v = in.numbers(key);
+    if (v.size() != 2 || !(v[0] < v[1])) in.fail(key, "must be [x0, x1] with x0 < x1 (m)");
+    x0 = v[0], x1 = v[1];
+}
+
+JetDiagnostics readDiagnostics(const CaseReader& in, const Channel& c, double d, double dt) {
+    JetDiagnostics j;
+    j.averageWindow = in.positive("diagnostics.average_window");
+    j.sampleInterval = in.positive("diagnostics.sample_interval", j.sampleInterval);
+    if (j.sampleInterval < dt) in.fail("diagnostics.sample_interval", "must be at least one time step");
+    j.gridCell = in.number("diagnostics.grid_cell", 2 * d);
+    if (j.gridCell < d) in.fail("diagnostics.grid_cell", "must be at least the particle spacing");
+    j.profileBin = in.positive("diagnostics.profile_bin", j.profileBin);
+    readRange(in, "diagnostics.judged_region", j.regionX0, j.regionX1);
+    j.stopWhenSteady = in.flag("diagnostics.stop_when_steady", false);
+    j.steadyBlock = in.positive("diagnostics.steady_block", j.steadyBlock);
+    j.steadyTolerance = in.number("diagnostics.steady_tolerance", j.steadyTolerance);
+    if (!(j.steadyTolerance > 0)) in.fail("diagnostics.steady_tolerance", "must be > 0");
+    j.eddyThreshold = in.number("diagnostics.eddy_threshold", j.eddyThreshold);
+    if (!(j.eddyThreshold > 0 && j.eddyThreshold < 1)) in.fail("diagnostics.eddy_threshold", "must lie in (0, 1)");
+    readRange(in, "diagnostics.bottom_jet_x", j.jetX0, j.jetX1);
+    j.jetHeight = in.positive("diagnostics.bottom_jet_height", j.jetHeight);
+    readRange(in, "diagnostics.surface_roller_x", j.rollerX0, j.rollerX1);
+    if (c.tailwaterStation <= 0 || c.tailwaterStation >= c.downstreamLength)
+        in.fail("diagnostics.tailwater_station", "must lie on the downstream bed (0 < x < downstream_length)");
+    return j;
+}
+}  // namespace
+
 void buildDropJet(const CaseReader& in, Scene& s) {
-    Channel& c = s.channel;
+    Channel c;
     const double d = s.fluid.spacing;
     c.upstreamLength = in.positive("channel.upstream_length");
     c.downstreamLength = in.positive("channel.downstream_length");
@@ -32,18 +65,9 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     c.outlet = in.text("outlet.type");
     const double initialTailwater = in.nonNegative("outlet.initial_depth", 0.0);
     c.tailwaterStation = in.number("diagnostics.tailwater_station");
-    c.averageWindow = in.positive("diagnostics.average_window");
-    c.gridCell = in.number("diagnostics.grid_cell", 2 * d);
-    if (c.gridCell < d) in.fail("diagnostics.grid_cell", "must be at least the particle spacing");
-    c.stopWhenSteady = in.flag("diagnostics.stop_when_steady", false);
-    c.steadyTolerance = in.number("diagnostics.steady_tolerance", c.steadyTolerance);
-    if (!(c.steadyTolerance > 0)) in.fail("diagnostics.steady_tolerance", "must be > 0");
-    c.eddyThreshold = in.number("diagnostics.eddy_threshold", c.eddyThreshold);
-    if (!(c.eddyThreshold > 0 && c.eddyThreshold < 1)) in.fail("diagnostics.eddy_threshold", "must lie in (0, 1)");
-    if (c.tailwaterStation <= 0 || c.tailwaterStation >= c.downstreamLength)
-        in.fail("diagnostics.tailwater_station", "must lie on the downstream bed (0 < x < downstream_length)");
+    s.jetDiagnostics = readDiagnostics(in, c, d, s.fluid.dt);
 
-    const double t = 2.0 * std::ceil(s.fluid.influenceRatio) * d;
+    const double t = s.res.wallThickness;
     const double xu = -c.upstreamLength, xd = c.downstreamLength;
     auto& g = s.geometry;
     g.wallThickness = t;
@@ -75,6 +99,7 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     } else if (c.outlet == "level") {
         c.targetDepth = in.positive("outlet.target_depth");
         c.sillLength = in.positive("outlet.sink_length");  // length of the sink zone before the end wall
+        c.controlTime = in.positive("outlet.control_time", c.controlTime);
         if (c.targetDepth >= c.wallHeight) in.fail("outlet.target_depth", "must be below channel.wall_height");
         g.solids.push_back({"outlet.end_wall", planeBox(xd, -c.bedDrop - t, xd + t, c.wallHeight)});
         if (xd - c.sillLength <= c.tailwaterStation) in.fail("outlet.sink_length", "reaches the tailwater station");
@@ -89,6 +114,7 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     if (initialTailwater > 0) g.water.push_back(planeBox(0.0, -c.bedDrop, pondEnd, initialTailwater));
     s.velocityScale = std::sqrt(c.inflowVelocity * c.inflowVelocity +
                                 2.0 * std::abs(s.fluid.gravity[kUp]) * (c.stepHeight + c.inflowDepth));
+    s.channel = c;
 }
 
 }  // namespace emps

@@ -2,24 +2,19 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <map>
 #include <spdlog/spdlog.h>
 #include <sstream>
 
-#include "cases/case_file.hpp"
+#include "cases/builders.hpp"
 
 namespace emps {
 
 namespace {
-// Bounds that a case is refused beyond, before any step is taken.
-// Acoustic Courant number c dt / d: explicit E-MPS carries pressure waves one
-// neighbour shell per step at most; the paper runs at 0.3.
-// Measured limits of c dt / d (docs/stability.md, the dam break with an
-// obstacle): the plain scheme blows up at 0.4 for every c tried, and runs at
-// 0.3 (the paper's value) for Mach numbers up to 0.2; the collision model
-// keeps it stable at 0.4. Shifting does not earn the larger step: at c = 30 m/s
-// it failed at 0.4 (and ran at 0.5) once the summation order changed, so its
-// margin there is chance. The Mach limit: at u_max / c = 0.4 the plain scheme
-// failed even at 0.3.
+// Bounds that a case is refused beyond, before any step is taken, as
+// measured in docs/stability.md. Acoustic Courant number c dt / d: explicit
+// E-MPS carries pressure waves one neighbour shell per step at most; the
+// collision model (not shifting) earns the larger step.
 constexpr double kMaxAcousticCfl = 0.3;
 constexpr double kMaxAcousticCflAided = 0.4;
 constexpr double kMaxMach = 0.3;
@@ -34,6 +29,7 @@ void readCommon(const CaseReader& in, Scene& s) {
     f.influenceRatio = in.number("particles.influence_ratio");
     if (f.influenceRatio < 1.5 || f.influenceRatio > 4.0)
         in.fail("particles.influence_ratio", fmt::format("must lie in [1.5, 4] (got {})", f.influenceRatio));
+    s.res = Resolution::of(f.spacing, f.influenceRatio);
     f.dt = in.positive("time.dt");
     s.endTime = in.positive("time.end");
     s.outputInterval = in.positive("time.output_interval");
@@ -82,58 +78,10 @@ void checkLimits(const CaseReader& in, const Scene& s) {
                                                "(the paper's is 0.2)", s.velocityScale, f.soundSpeed, mach, kMaxMach));
 }
 
-double thicknessFor(const FluidParams& f) {
-    // Wall layers within r_e of the fluid plus dummies within r_e of those.
-    return 2.0 * std::ceil(f.influenceRatio) * f.spacing;
-}
-
-// An open-top tank: bottom at z = 0, side walls at x = 0 and x = width.
-void addTank(const CaseReader& in, Scene& s) {
-    const double w = in.positive("tank.width"), h = in.positive("tank.height");
-    const double t = thicknessFor(s.fluid);
-    auto& g = s.geometry;
-    g.wallThickness = t;
-    g.solids.push_back({"tank.bottom", planeBox(-t, -t, w + t, 0.0)});
-    g.solids.push_back({"tank.left", planeBox(-t, 0.0, 0.0, h)});
-    g.solids.push_back({"tank.right", planeBox(w, 0.0, w + t, h)});
-    g.open = planeBox(0.0, 0.0, w, h);
-    s.tankWidth = w;
-}
-
-void buildHydrostatic(const CaseReader& in, Scene& s) {
-    addTank(in, s);
-    s.waterDepth = in.positive("water.depth");
-    if (s.waterDepth > s.geometry.open.hi[kUp]) in.fail("water.depth", "must not exceed tank.height");
-    s.geometry.water.push_back(planeBox(0.0, 0.0, s.tankWidth, s.waterDepth));
-    s.velocityScale = std::sqrt(2.0 * std::abs(s.fluid.gravity[kUp]) * s.waterDepth);
-}
-
-void buildDamBreak(const CaseReader& in, Scene& s) {
-    addTank(in, s);
-    s.columnWidth = in.positive("column.width");
-    const double h = in.positive("column.height");
-    if (s.columnWidth >= s.tankWidth) in.fail("column.width", "must be less than tank.width");
-    if (h > s.geometry.open.hi[kUp]) in.fail("column.height", "must not exceed tank.height");
-    s.geometry.water.push_back(planeBox(0.0, 0.0, s.columnWidth, h));
-    s.velocityScale = std::sqrt(2.0 * std::abs(s.fluid.gravity[kUp]) * h);
-    // Optional obstacle on the bed in the surge's path (the violent-impact stress case).
-    if (in.has("obstacle")) {
-        const double x = in.positive("obstacle.x"), w = in.positive("obstacle.width"), oh = in.positive("obstacle.height");
-        if (x < s.columnWidth) in.fail("obstacle.x", "must lie downstream of the column (>= column.width)");
-        if (x + w > s.tankWidth) in.fail("obstacle.width", "the obstacle must end inside the tank");
-        if (oh >= s.geometry.open.hi[kUp]) in.fail("obstacle.height", "must be lower than tank.height");
-        if (w < 2 * s.fluid.spacing || oh < 2 * s.fluid.spacing)
-            in.fail("obstacle.width", "width and height must hold at least two particle spacings");
-        s.geometry.solids.push_back({"obstacle", planeBox(x, 0.0, x + w, oh)});
-    }
-}
-}  // namespace
-
-void buildDropJet(const CaseReader& in, Scene& s);  // drop_jet.cpp
-
-namespace {
-// [[blocks]] and [rigid]: rigid blocks in any scene.
+// [[blocks]] and [rigid]: rigid blocks in any scene. The [rigid] keys are
+// read (and checked) also without blocks, so a case may keep them.
 void readBlocks(const CaseReader& in, Scene& s) {
+    Rigid r;
     const std::size_t n = in.arrayLength("blocks");
     for (std::size_t b = 0; b < n; ++b) {
         const std::string k = fmt::format("blocks.{}.", b);
@@ -145,22 +93,24 @@ void readBlocks(const CaseReader& in, Scene& s) {
         spec.angle = in.number(k + "angle", 0.0);
         spec.density = in.positive(k + "density");
         spec.friction = in.nonNegative(k + "friction");
-        s.blocks.push_back(spec);
+        r.blocks.push_back(spec);
     }
-    s.rigidSubsteps = static_cast<int>(in.integer("rigid.substeps", s.rigidSubsteps));
-    if (s.rigidSubsteps < 1) in.fail("rigid.substeps", "must be >= 1");
-    s.rigidMargin = in.number("rigid.margin", s.rigidMargin);
-    s.rigidUplift = in.flag("rigid.uplift", s.rigidUplift);
-    s.rigidRelease = in.nonNegative("rigid.release_time", s.rigidRelease);
+    r.substeps = static_cast<int>(in.integer("rigid.substeps", r.substeps));
+    if (r.substeps < 1) in.fail("rigid.substeps", "must be >= 1");
+    r.solverIterations = static_cast<int>(in.integer("rigid.solver_iterations", r.solverIterations));
+    if (r.solverIterations < 1) in.fail("rigid.solver_iterations", "must be >= 1");
+    r.margin = in.number("rigid.margin", r.margin);
+    r.uplift = in.flag("rigid.uplift", r.uplift);
+    r.releaseTime = in.nonNegative("rigid.release_time", r.releaseTime);
     double smallest = 1e30;
-    for (const auto& b : s.blocks) smallest = std::min(smallest, b.size.minCoeff());
+    for (const auto& b : r.blocks) smallest = std::min(smallest, b.size.minCoeff());
     // Bullet's contact sits within the margin of the surface: 5% of a block is
     // already 1 mm on a 2 cm block.
-    if (!(s.rigidMargin > 0) || (!s.blocks.empty() && s.rigidMargin > 0.05 * smallest))
+    if (!(r.margin > 0) || (!r.blocks.empty() && r.margin > 0.05 * smallest))
         in.fail("rigid.margin", fmt::format("must be > 0 and at most 5% of the smallest block side ({:.3g} m)", 0.05 * smallest));
-    s.motionThreshold = in.positive("rigid.motion_threshold", s.motionThreshold);
-    s.dislodgedFraction = in.positive("rigid.dislodged_fraction", s.dislodgedFraction);
-    s.dislodgedAngle = in.positive("rigid.dislodged_angle", s.dislodgedAngle);
+    r.motionThreshold = in.positive("rigid.motion_threshold", r.motionThreshold);
+    r.dislodgedFraction = in.positive("rigid.dislodged_fraction", r.dislodgedFraction);
+    r.dislodgedAngle = in.positive("rigid.dislodged_angle", r.dislodgedAngle);
     // Blocks may touch but not overlap each other or the solids (bounding boxes).
     auto bounds = [](const BlockSpec& b) {
         const double c = std::abs(std::cos(b.angle)), sn = std::abs(std::sin(b.angle));
@@ -173,15 +123,24 @@ void readBlocks(const CaseReader& in, Scene& s) {
         const double tol = 1e-9;
         return ((a.lo.array() < b.hi.array() - tol) && (b.lo.array() < a.hi.array() - tol)).all();
     };
-    for (std::size_t b = 0; b < s.blocks.size(); ++b) {
-        const Box bb = bounds(s.blocks[b]);
+    for (std::size_t b = 0; b < r.blocks.size(); ++b) {
+        const Box bb = bounds(r.blocks[b]);
         for (const auto& sh : s.geometry.solids)
             if (overlap(bb, sh.box)) in.fail(fmt::format("blocks.{}.center", b), "the block overlaps the solid '" + sh.name + "'");
         if (!s.geometry.open.contains(bb.lo) || !s.geometry.open.contains(bb.hi))
             in.fail(fmt::format("blocks.{}.center", b), "the block lies outside the open space");
         for (std::size_t o = 0; o < b; ++o)
-            if (overlap(bb, bounds(s.blocks[o]))) in.fail(fmt::format("blocks.{}.center", b), fmt::format("the block overlaps block {}", o));
+            if (overlap(bb, bounds(r.blocks[o]))) in.fail(fmt::format("blocks.{}.center", b), fmt::format("the block overlaps block {}", o));
     }
+    if (!r.blocks.empty()) s.rigid = std::move(r);
+}
+
+// The scene registry: the one place that knows the scene kinds by name.
+using SceneBuilder = void (*)(const CaseReader&, Scene&);
+const std::map<std::string, SceneBuilder>& sceneBuilders() {
+    static const std::map<std::string, SceneBuilder> builders = {
+        {"hydrostatic", buildHydrostatic}, {"dam_break", buildDamBreak}, {"drop_jet", buildDropJet}};
+    return builders;
 }
 }  // namespace
 
@@ -189,34 +148,28 @@ Scene buildScene(const toml::table& root) {
     CaseReader in(root);
     Scene s;
     readCommon(in, s);
-    if (s.type == "hydrostatic")
-        buildHydrostatic(in, s);
-    else if (s.type == "dam_break")
-        buildDamBreak(in, s);
-    else if (s.type == "drop_jet")
-        buildDropJet(in, s);
-    else
-        in.fail("scene", fmt::format("unknown scene '{}' (hydrostatic, dam_break, drop_jet)", s.type));
+    const auto builder = sceneBuilders().find(s.type);
+    if (builder == sceneBuilders().end()) {
+        std::string known;
+        for (const auto& [name, build] : sceneBuilders()) known += (known.empty() ? "" : ", ") + name;
+        in.fail("scene", fmt::format("unknown scene '{}' ({})", s.type, known));
+    }
+    builder->second(in, s);
     readBlocks(in, s);
     checkLimits(in, s);  // before the particles are made: a refused case costs nothing
     in.rejectUnknown();
-    const double re = s.fluid.influenceRatio * s.fluid.spacing;
-    s.particles = buildParticles(s.geometry, s.fluid.spacing, re);
-    if (!s.blocks.empty()) {
+    s.particles = buildParticles(s.geometry, s.fluid.spacing, s.res.re);
+    if (s.rigid) {
         // The initial water leaves the blocks' room (coupling/ adds their particles).
         std::vector<std::uint8_t> inBlock(s.particles.size(), 0);
-        for (std::size_t i = 0; i < s.particles.size(); ++i) {
-            if (s.particles.kind[i] != Kind::Fluid) continue;
-            for (const auto& b : s.blocks) {
-                Vec q = s.particles.pos[i] - b.center;
-                const double c = std::cos(b.angle), sn = std::sin(b.angle);
-                const double x = c * q[0] + sn * q[kUp], z = -sn * q[0] + c * q[kUp];
-                if (std::abs(x) < 0.5 * b.size[0] && std::abs(z) < 0.5 * b.size[kUp]) inBlock[i] = 1;
-            }
-        }
+        for (std::size_t i = 0; i < s.particles.size(); ++i)
+            if (s.particles.kind[i] == Kind::Fluid)
+                for (const auto& b : s.rigid->blocks)
+                    if (insideBlock(b, s.particles.pos[i])) inBlock[i] = 1;
         s.particles.removeFlagged(inBlock);
     }
-    if (s.particles.count(Kind::Fluid) == 0 && s.type != "drop_jet")
+    // An open channel fills itself through its inflow; every other scene needs water to start with.
+    if (s.particles.count(Kind::Fluid) == 0 && !s.channel)
         throw CaseError("the geometry leaves no fluid: every water body lies inside a solid or outside the open space");
     const Box e = extent(s.geometry);
     s.domain = {e.lo - Vec::Constant(s.fluid.spacing), e.hi + Vec::Constant(s.fluid.spacing)};
@@ -229,14 +182,14 @@ Scene buildScene(const toml::table& root) {
 
 std::string describe(const Scene& s) {
     const auto& f = s.fluid;
-    const Reference ref = referenceValues(f.spacing, f.influenceRatio * f.spacing);
+    const Reference ref = referenceValues(f.spacing, s.res.re);
     std::ostringstream o;
     std::ostringstream toml;
     toml << s.resolved;
     o << toml.str() << "\n\n# derived\n";
     o << fmt::format("particles          {} (fluid {}, wall {}, dummy {})\n", s.particles.size(),
                      s.particles.count(Kind::Fluid), s.particles.count(Kind::Wall), s.particles.count(Kind::Dummy));
-    o << fmt::format("r_e                {:.6g} m\n", f.influenceRatio * f.spacing);
+    o << fmt::format("r_e                {:.6g} m\n", s.res.re);
     o << fmt::format("n0                 {:.6f}\nn0_grad            {:.6f}\nlambda0            {:.6e} m^2\n", ref.n0,
                      ref.n0Grad, ref.lambda0);
     o << fmt::format("CFL c dt/d         {:.4f} (limit {})\n", f.soundSpeed * f.dt / f.spacing, acousticLimit(f));
@@ -244,8 +197,8 @@ std::string describe(const Scene& s) {
                      kMaxViscousNumber);
     o << fmt::format("Mach u_max/c       {:.3f} (u_max ~ {:.3g} m/s)\n", s.velocityScale / f.soundSpeed, s.velocityScale);
     o << fmt::format("steps              {}\n", static_cast<long>(std::llround(s.endTime / f.dt)));
-    for (std::size_t b = 0; b < s.blocks.size(); ++b) {
-        const auto& k = s.blocks[b];
+    for (std::size_t b = 0; s.rigid && b < s.rigid->blocks.size(); ++b) {
+        const auto& k = s.rigid->blocks[b];
         o << fmt::format("block {}            mass {:.4g} kg/m, relative submerged density {:.3f}\n", b,
                          k.density * k.size[0] * k.size[kUp], k.density / f.density - 1.0);
     }

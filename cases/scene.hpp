@@ -1,16 +1,30 @@
 #pragma once
-// A case file turned into a scene: parameters, geometry and particles.
+// A case file turned into a scene: the common parameters, the geometry and
+// particles, and the optional parts that only some scenes have. Code asks
+// for a part (`if (scene.channel)`), never for the scene's type.
+#include <optional>
 #include <string>
 #include <vector>
 #include <toml++/toml.h>
 
 #include "cases/geometry.hpp"
 #include "coupling/blocks.hpp"
+#include "fluid/resolution.hpp"
 #include "fluid/solver.hpp"
 
 namespace emps {
 
-// Open-channel boundaries of the drop-jet scene (filled for scene = "drop_jet").
+// Still water in a tank (hydrostatic scene): the bed load and level metrics.
+struct StillTank {
+    double width = 0, depth = 0;  // m
+};
+
+// A water column released against the tank's left wall (dam break): the surge front.
+struct Column {
+    double width = 0;  // a, m
+};
+
+// Open-channel boundaries of the drop-jet scene.
 struct Channel {
     double upstreamLength = 0, downstreamLength = 0, stepHeight = 0, wallHeight = 0;
     double apronLength = 0, bedDrop = 0;  // bed protection apron, and the lowered bed beyond it
@@ -19,35 +33,54 @@ struct Channel {
     std::string outlet;        // "sill" or "level"
     double sillHeight = 0, sillLength = 0, sillX = 0;
     double targetDepth = 0;    // tailwater-level outlet, m
-    double tailwaterStation = 0;
-    double averageWindow = 5.0;     // s, diagnostics are averaged over the last window
-    double gridCell = 0.01;         // m, cell of the mean velocity grid
-    bool stopWhenSteady = false;    // early stop: steady, then one averaging window
-    double steadyTolerance = 0.003; // m, mean change of the 2 s mean surface counted as steady
-    double eddyThreshold = 0.6366;  // |Gamma1| a local peak must exceed to be an eddy centre (2/pi)
+    double controlTime = 2.0;  // s, integral time of the level outlet's crest controller
+    double tailwaterStation = 0;  // m, where the level outlet holds its depth and the diagnostics read the tailwater
+};
+
+// What the drop-jet diagnostics average and where ([diagnostics]; README).
+struct JetDiagnostics {
+    double averageWindow = 5.0;       // s, averaged over the last window (or the window after steadiness)
+    double sampleInterval = 0.01;     // s between samples
+    double gridCell = 0.01;           // m, cell of the mean velocity grid
+    double profileBin = 0.01;         // m, bin width of the surface profile
+    double regionX0 = -0.1, regionX1 = 0.8;  // m, judged for steadiness; eddies reported inside it
+    bool stopWhenSteady = false;      // early stop: steady, then one averaging window
+    double steadyBlock = 2.0;         // s, length of the mean surfaces compared for steadiness
+    double steadyTolerance = 0.003;   // m, mean change between consecutive block means counted as steady
+    double eddyThreshold = 0.6366;    // |Gamma1| a local peak must exceed to be an eddy centre (2/pi)
+    double jetX0 = 0.1, jetX1 = 0.5, jetHeight = 0.02;  // m, the bottom jet's window: lowest cells over x0..x1
+    double rollerX0 = 0.15, rollerX1 = 0.35;             // m, the surface roller's window: top cells over x0..x1
+};
+
+// [[blocks]] and [rigid]: rigid blocks (coupling/), in any scene.
+struct Rigid {
+    std::vector<BlockSpec> blocks;
+    int substeps = 10;               // Bullet steps per fluid step
+    double margin = 1e-3;            // Bullet collision margin, m
+    int solverIterations = 50;       // Bullet's constraint-solver iterations per Bullet step
+    bool uplift = false;             // permeable bed: pore pressure under resting blocks
+    double releaseTime = 0;          // s: blocks held until then
+    double motionThreshold = 1e-3;   // m: a block "moves" once displaced this far
+    double dislodgedFraction = 0.5;  // of its size: displaced this far, a block is dislodged
+    double dislodgedAngle = 0.5236;  // rad (30 degrees): or rotated this far
 };
 
 struct Scene {
     std::string name;
-    std::string type;  // "hydrostatic", "dam_break", "drop_jet"
+    std::string type;  // the scene builder's name (scene registry), echoed in summary.json
     FluidParams fluid;
+    Resolution res;
     double endTime = 0, outputInterval = 0;
     double checkpointInterval = 1.0;  // s of simulated time between checkpoints
     Geometry geometry;
     Box domain;        // leaving it stops the run
     Particles particles;
     double velocityScale = 0;  // expected largest speed, m/s (for the Mach number)
-    // Scene metrics' inputs.
-    double tankWidth = 0, waterDepth = 0, columnWidth = 0;
-    Channel channel;
-    std::vector<BlockSpec> blocks;  // [[blocks]]: rigid bodies (coupling/)
-    int rigidSubsteps = 10;         // Bullet steps per fluid step
-    double rigidMargin = 1e-3;      // Bullet collision margin, m
-    bool rigidUplift = false;       // permeable bed: pore pressure under resting blocks
-    double rigidRelease = 0;        // s: blocks held until then
-    double motionThreshold = 1e-3;  // m: a block "moves" once displaced this far
-    double dislodgedFraction = 0.5; // of its size: displaced this far, a block is dislodged
-    double dislodgedAngle = 0.5236; // rad (30 degrees): or rotated this far
+    std::optional<StillTank> stillTank;
+    std::optional<Column> column;
+    std::optional<Channel> channel;
+    std::optional<JetDiagnostics> jetDiagnostics;
+    std::optional<Rigid> rigid;  // present when the case has blocks
     toml::table resolved;  // the case after overrides, echoed into the output
 };
 

@@ -1,5 +1,6 @@
 #include "coupling/blocks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,13 +14,23 @@ Vec rotate(const Vec& v, double a) {
     return planar(std::cos(a) * v[0] - std::sin(a) * v[kUp], std::sin(a) * v[0] + std::cos(a) * v[kUp]);
 }
 double cross(const Vec& r, const Vec& f) { return r[0] * f[kUp] - r[kUp] * f[0]; }
+// The uplift model's windows, in spacings d (addUplift says why each).
+constexpr double kUpliftWindowWidth = 3;   // columns of fluid averaged beside each side: one column is noisy
+constexpr double kUpliftWindowHeight = 2;  // layers above the bed: the pressure nearest the pore water
+constexpr double kRestingGap = 0.5;        // a base this close to the bed rests on it (half a lattice step)
+constexpr double kRestingTilt = 0.1;       // rad: tilted more, the base no longer seals on the bed
 }  // namespace
 
+bool insideBlock(const BlockSpec& b, const Vec& p) {
+    const Vec q = rotate(p - b.center, -b.angle);
+    return std::abs(q[0]) < 0.5 * b.size[0] && std::abs(q[kUp]) < 0.5 * b.size[kUp];
+}
+
 BlockCoupling::BlockCoupling(const std::vector<BlockSpec>& blocks, const std::vector<Box>& fixed, double spacing,
-                             const Vec& gravity, int substeps, double margin)
+                             const Vec& gravity, int substeps, double margin, int solverIterations)
     : specs_(blocks), d_(spacing), substeps_(substeps), fixed_(fixed), gravity_(gravity.norm()) {
     if (substeps < 1) throw std::invalid_argument("rigid substeps must be >= 1");
-    world_ = std::make_unique<rigid::World>(toRigid(gravity), margin);
+    world_ = std::make_unique<rigid::World>(toRigid(gravity), margin, solverIterations);
     for (const auto& b : fixed)
         world_->addBox({toRigid(0.5 * (b.lo + b.hi)), toRigid(b.hi - b.lo), 0.0, 0.0, 1.0});
     for (const auto& s : specs_) {
@@ -44,11 +55,7 @@ BlockCoupling::BlockCoupling(const std::vector<BlockSpec>& blocks, const std::ve
 BlockCoupling::~BlockCoupling() = default;
 
 bool BlockCoupling::inside(const Vec& p) const {
-    for (const auto& s : specs_) {
-        const Vec q = rotate(p - s.center, -s.angle);
-        if (std::abs(q[0]) < 0.5 * s.size[0] && std::abs(q[kUp]) < 0.5 * s.size[kUp]) return true;
-    }
-    return false;
+    return std::any_of(specs_.begin(), specs_.end(), [&](const BlockSpec& s) { return insideBlock(s, p); });
 }
 
 void BlockCoupling::addParticles(Particles& p) {
@@ -111,7 +118,7 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
 // base as particles instead.
 void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State>& st) {
     const std::size_t nb = specs_.size();
-    const double window = 3 * d_, gap = upliftGap_;
+    const double window = kUpliftWindowWidth * d_, gap = upliftGap_;
     std::vector<double> bed(nb, -1e30), left(nb), right(nb), count(2 * nb, 0.0), sum(2 * nb, 0.0);
     std::vector<std::uint8_t> sealed(nb, 0);
     for (std::size_t b = 0; b < nb; ++b) {
@@ -121,7 +128,7 @@ void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State
             if (box.lo[0] < c[0] && c[0] < box.hi[0] && box.hi[kUp] <= c[kUp]) bed[b] = std::max(bed[b], box.hi[kUp]);
         const double halfW = 0.5 * (std::abs(std::cos(a)) * w + std::abs(std::sin(a)) * h);
         const double base = c[kUp] - 0.5 * (std::abs(std::cos(a)) * h + std::abs(std::sin(a)) * w);
-        sealed[b] = std::abs(a) < 0.1 && base - bed[b] < 0.5 * d_;
+        sealed[b] = std::abs(a) < kRestingTilt && base - bed[b] < kRestingGap * d_;
         left[b] = c[0] - halfW;
         right[b] = c[0] + halfW;
     }
@@ -129,7 +136,7 @@ void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State
         if (p.kind[i] != Kind::Fluid) continue;
         const Vec& x = p.pos[i];
         for (std::size_t b = 0; b < nb; ++b) {
-            if (!sealed[b] || x[kUp] < bed[b] || x[kUp] > bed[b] + 2 * d_) continue;
+            if (!sealed[b] || x[kUp] < bed[b] || x[kUp] > bed[b] + kUpliftWindowHeight * d_) continue;
             const double atBed = p.pressure[i] + fluidDensity_ * gravity_ * (x[kUp] - bed[b]);
             if (x[0] > left[b] - gap - window && x[0] < left[b] - gap) count[2 * b] += 1, sum[2 * b] += atBed;
             if (x[0] > right[b] + gap && x[0] < right[b] + gap + window) count[2 * b + 1] += 1, sum[2 * b + 1] += atBed;

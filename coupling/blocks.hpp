@@ -21,6 +21,9 @@ struct BlockSpec {
     double friction = 0.6;
 };
 
+// Whether p lies inside the block (its rotated rectangle).
+bool insideBlock(const BlockSpec& b, const Vec& p);
+
 struct BlockSample {
     double t;
     Vec center;
@@ -36,7 +39,7 @@ class BlockCoupling {
 public:
     // fixed: the scene's solid shapes, which Bullet sees as static boxes.
     BlockCoupling(const std::vector<BlockSpec>& blocks, const std::vector<Box>& fixed, double spacing,
-                  const Vec& gravity, int substeps, double margin);
+                  const Vec& gravity, int substeps, double margin, int solverIterations = 50);
     ~BlockCoupling();
     // Appends every block's particles (a lattice of spacing d filling the block).
     void addParticles(Particles& p);

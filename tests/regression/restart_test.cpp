@@ -69,7 +69,7 @@ TEST(Restart, StoppedAndResumedDropJetEqualsUninterrupted) {
     const RunResult resumed = runInto(b, "drop_jet.toml", kJet, 1.0, true);
     ASSERT_EQ(resumed.status, "ok");
     EXPECT_EQ(physics(resumed.summary), physics(whole.summary));
-    expectSameParticles(readCheckpoint(b).particles, readCheckpoint(a).particles);
+    expectSameParticles(readCheckpoint(b).sim.particles, readCheckpoint(a).sim.particles);
     EXPECT_EQ(frameCount(b), frameCount(a));
     std::filesystem::remove_all(a);
     std::filesystem::remove_all(b);
@@ -92,12 +92,12 @@ TEST(Restart, SigintThenResumeEqualsUninterrupted) {
     killer.join();
     ASSERT_EQ(stopped.status.rfind("interrupted by signal", 0), 0u) << stopped.status;
     EXPECT_TRUE(std::filesystem::exists(checkpointPath(b)));
-    EXPECT_EQ(readCheckpoint(b).steps, stopped.summary["steps"].get<long>());
+    EXPECT_EQ(readCheckpoint(b).sim.steps, stopped.summary["steps"].get<long>());
     EXPECT_GT(stopped.summary["simulated_time"].get<double>(), 0.1);  // inside the window
     const RunResult resumed = runInto(b, "drop_jet.toml", small, 1.0, true);
     ASSERT_EQ(resumed.status, "ok");
     EXPECT_EQ(physics(resumed.summary), physics(whole.summary));
-    expectSameParticles(readCheckpoint(b).particles, readCheckpoint(a).particles);
+    expectSameParticles(readCheckpoint(b).sim.particles, readCheckpoint(a).sim.particles);
     EXPECT_EQ(frameCount(b), frameCount(a));  // the frame written on the signal is dropped
     std::filesystem::remove_all(a);
     std::filesystem::remove_all(b);

@@ -21,12 +21,13 @@ TEST(Momentum, FluidPlusBlockMomentumEqualsMinusWallImpulse) {
                                             "blocks.0.center.1=0.26", "blocks.0.angle=0.3", "blocks.0.density=800"}));
     std::vector<Box> fixed;
     for (const auto& sh : scene.geometry.solids) fixed.push_back(sh.box);
-    BlockCoupling blocks(scene.blocks, fixed, scene.fluid.spacing, scene.fluid.gravity, scene.rigidSubsteps, scene.rigidMargin);
+    const Rigid& rigid = *scene.rigid;
+    BlockCoupling blocks(rigid.blocks, fixed, scene.res.spacing, scene.fluid.gravity, rigid.substeps, rigid.margin);
     Particles initial = scene.particles;
     blocks.addParticles(initial);
     Solver solver(scene.fluid, std::move(initial), scene.domain);
-    const double m = scene.fluid.density * std::pow(scene.fluid.spacing, kDim), dt = scene.fluid.dt;
-    const double blockMass = scene.blocks[0].density * scene.blocks[0].size.prod();
+    const double m = scene.fluid.density * scene.res.volume, dt = scene.fluid.dt;
+    const double blockMass = rigid.blocks[0].density * rigid.blocks[0].size.prod();
     double wallImpulse = 0, largest = 0, worst = 0, blockLargest = 0;
     for (int step = 0; step < 2500; ++step) {  // 0.5 s: fall, impact, sloshing
         solver.setBoundaryForces(true);

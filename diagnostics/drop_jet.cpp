@@ -1,27 +1,32 @@
-#include "app/drop_jet_diagnostics.hpp"
+#include "diagnostics/drop_jet.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
 
-#include "app/output.hpp"
 #include "cases/case_file.hpp"
 
 namespace emps {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-bool isWater(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
-// The region whose steadiness and undisturbedness the case is about (issue 3).
-constexpr double kRegionX0 = -0.1, kRegionX1 = 0.8;
+// Gamma-1 is the mean over the cells within this many cells of the centre.
+constexpr int kEddyRadius = 2;
+// Below this share of the neighbourhood in water, Gamma-1 is too one-sided to mark a centre.
+constexpr double kEddyWaterShare = 0.7;
+// The inflow discharge is read this many spacings past the buffer: farther
+// than r_e, so the section sees the free flow, not the imposed velocity.
+constexpr int kDischargeSectionGap = 6;
+// Consecutive steady block changes that make the flow steady.
+constexpr int kSteadyBlocks = 3;
 }  // namespace
 
 std::vector<Eddy> findEddies(const MeanGrid& g, int radius, double threshold) {
     auto at = [&](const std::vector<double>& f, int i, int k) { return f[static_cast<std::size_t>(k * g.nx + i)]; };
     auto valid = [&](int i, int k) { return i >= 0 && k >= 0 && i < g.nx && k < g.nz && !std::isnan(at(g.u, i, k)); };
     std::vector<double> gamma(g.u.size(), 0.0);
-    const int need = (2 * radius + 1) * (2 * radius + 1) * 7 / 10;  // 70% of the neighbourhood holds water
+    const int need = static_cast<int>((2 * radius + 1) * (2 * radius + 1) * kEddyWaterShare);
     for (int k = 0; k < g.nz; ++k)
         for (int i = 0; i < g.nx; ++i) {
             if (!valid(i, k)) continue;
@@ -65,18 +70,19 @@ std::vector<Eddy> findEddies(const MeanGrid& g, int radius, double threshold) {
 }
 
 DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
-    : scene_(scene), ch_(scene.channel), d_(scene.fluid.spacing), window_(scene.channel.averageWindow) {
-    earlyStop_ = ch_.stopWhenSteady;
-    steadyTol_ = ch_.steadyTolerance;
+    : scene_(scene), ch_(*scene.channel), spec_(*scene.jetDiagnostics), d_(scene.res.spacing), volume_(scene.res.volume),
+      window_(spec_.averageWindow), binDx_(spec_.profileBin) {
+    earlyStop_ = spec_.stopWhenSteady;
+    steadyTol_ = spec_.steadyTolerance;
     windowStart_ = earlyStop_ ? std::numeric_limits<double>::infinity() : std::max(0.0, endTime - window_);
-    sampleEvery_ = std::max(1L, static_cast<long>(std::llround(0.01 / scene.fluid.dt)));
+    sampleEvery_ = std::max(1L, static_cast<long>(std::llround(spec_.sampleInterval / scene.fluid.dt)));
     binX0_ = -ch_.upstreamLength;
     nBins_ = static_cast<int>(std::ceil((ch_.downstreamLength + ch_.upstreamLength) / binDx_));
     binBed_.resize(static_cast<std::size_t>(nBins_));
     for (int b = 0; b < nBins_; ++b) binBed_[static_cast<std::size_t>(b)] = bedAt(binX0_ + (b + 0.5) * binDx_);
     depthSum_.assign(static_cast<std::size_t>(nBins_), 0.0);
     blockSum_.assign(static_cast<std::size_t>(nBins_), 0.0);
-    grid_.cell = scene.channel.gridCell;
+    grid_.cell = spec_.gridCell;
     grid_.x0 = -ch_.upstreamLength;
     grid_.z0 = -ch_.bedDrop;
     grid_.nx = static_cast<int>(std::ceil((ch_.downstreamLength + ch_.upstreamLength) / grid_.cell));
@@ -104,7 +110,7 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     removedLast_ = oc.removed();
     std::vector<double> depth(static_cast<std::size_t>(nBins_), 0.0);
     // Discharge just downstream of the inflow buffer; depth at the station.
-    const double q = dischargeAt(p, oc.spec().inletX + (ch_.bufferLayers + 6) * d_, d_);
+    const double q = dischargeAt(p, oc.spec().inletX + (ch_.bufferLayers + kDischargeSectionGap) * d_, d_);
     const double tail = depthAt(p, ch_.tailwaterStation, d_);
     double face = 0;
     const auto& f = s.boundaryForce();
@@ -113,7 +119,7 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
         const Vec& x = p.pos[i];
         if (isWater(p.kind[i])) {
             const int b = static_cast<int>(std::floor((x[0] - binX0_) / binDx_));
-            if (b >= 0 && b < nBins_) depth[static_cast<std::size_t>(b)] += d_ * d_ / binDx_;
+            if (b >= 0 && b < nBins_) depth[static_cast<std::size_t>(b)] += volume_ / binDx_;
             if (inWindow) {
                 const int gi = static_cast<int>(std::floor((x[0] - grid_.x0) / grid_.cell));
                 const int gk = static_cast<int>(std::floor((x[kUp] - grid_.z0) / grid_.cell));
@@ -143,13 +149,13 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     checkSteady(t);
 }
 
-// Steady: the mean surface of consecutive 2 s blocks differs, on average over
-// x = -0.1...0.8 m, by less than the tolerance, for three block changes in a
-// row. The mean, not the largest, change: in the plunging zone the 2 s means
-// still move by ~1 cm with the roller's turbulence long after the flow as a
-// whole has settled (docs/validation.md).
+// Steady: the mean surface of consecutive blocks (steady_block long)
+// differs, on average over the judged region, by less than the tolerance,
+// for three block changes in a row. The mean, not the largest, change: in
+// the plunging zone the block means still move by ~1 cm with the roller's
+// turbulence long after the flow as a whole has settled (docs/validation.md).
 void DropJetDiagnostics::checkSteady(double t) {
-    constexpr double kBlock = 2.0;
+    const double kBlock = spec_.steadyBlock;
     if (t - blockStart_ < kBlock - 1e-9) return;
     for (auto& v : blockSum_) v /= static_cast<double>(blockSamples_);
     if (!lastBlock_.empty()) {
@@ -157,15 +163,15 @@ void DropJetDiagnostics::checkSteady(double t) {
         int bins = 0;
         for (int b = 0; b < nBins_; ++b) {
             const double xc = binX0_ + (b + 0.5) * binDx_;
-            if (xc > kRegionX0 && xc < kRegionX1) {
+            if (xc > spec_.regionX0 && xc < spec_.regionX1) {
                 change += std::abs(blockSum_[static_cast<std::size_t>(b)] - lastBlock_[static_cast<std::size_t>(b)]);
                 ++bins;
             }
         }
         change /= std::max(1, bins);
         steadyBlocks_ = change < steadyTol_ ? steadyBlocks_ + 1 : 0;
-        if (steadyBlocks_ >= 3 && steadySince_ < 0) {
-            steadySince_ = blockStart_ - 3 * kBlock;  // start of the first of the four matching blocks
+        if (steadyBlocks_ >= kSteadyBlocks && steadySince_ < 0) {
+            steadySince_ = blockStart_ - kSteadyBlocks * kBlock;  // start of the first of the matching blocks
             if (earlyStop_) {
                 windowStart_ = t;
                 removedAtStart_ = -1;
@@ -230,7 +236,7 @@ void DropJetDiagnostics::atOutput(double t, std::map<std::string, Series>& serie
     outSamples_ = 0;
 }
 
-void DropJetDiagnostics::finish(nlohmann::json& j, FrameWriter* writer) const {
+void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arrays) const {
     const double n = std::max<long>(1, windowSamples_);
     nlohmann::json profile = nlohmann::json::array();
     for (int b = 0; b < nBins_; ++b) {
@@ -265,16 +271,16 @@ void DropJetDiagnostics::finish(nlohmann::json& j, FrameWriter* writer) const {
             g.w[c] = gw_[c] / gn_[c];
         }
     // The paper's bottom jet and surface roller in numbers: the mean streamwise
-    // velocity of the lowest water cells over x = 0.1...0.5 m, and of the topmost
-    // water cell of each column over x = 0.15...0.35 m (the roller near 25 cm).
+    // velocity of the lowest water cells (bottom_jet_height) over bottom_jet_x,
+    // and of the topmost water cell of each column over surface_roller_x.
     double bed = 0, top = 0;
     int nb = 0, nt = 0;
     for (int i = 0; i < g.nx; ++i) {
         const double xc = g.x0 + (i + 0.5) * g.cell;
-        if (xc > 0.1 && xc < 0.5)
-            for (int k = 0; k < g.nz && g.z0 + k * g.cell < 0.02; ++k)
+        if (xc > spec_.jetX0 && xc < spec_.jetX1)
+            for (int k = 0; k < g.nz && g.z0 + k * g.cell < spec_.jetHeight; ++k)
                 if (!std::isnan(g.u[static_cast<std::size_t>(k * g.nx + i)])) bed += g.u[static_cast<std::size_t>(k * g.nx + i)], ++nb;
-        if (xc > 0.15 && xc < 0.35)
+        if (xc > spec_.rollerX0 && xc < spec_.rollerX1)
             for (int k = g.nz - 1; k >= 0; --k)
                 if (!std::isnan(g.u[static_cast<std::size_t>(k * g.nx + i)])) {
                     top += g.u[static_cast<std::size_t>(k * g.nx + i)], ++nt;
@@ -284,14 +290,13 @@ void DropJetDiagnostics::finish(nlohmann::json& j, FrameWriter* writer) const {
     j["bottom_jet_velocity"] = nb ? bed / nb : 0.0;
     j["surface_roller_velocity"] = nt ? top / nt : 0.0;
     nlohmann::json eddies = nlohmann::json::array();
-    for (const auto& e : findEddies(g, 2, ch_.eddyThreshold))
-        if (e.x > kRegionX0 && e.x < kRegionX1) eddies.push_back({{"x", e.x}, {"z", e.z}, {"circulation", e.circulation}});
+    for (const auto& e : findEddies(g, kEddyRadius, spec_.eddyThreshold))
+        if (e.x > spec_.regionX0 && e.x < spec_.regionX1) eddies.push_back({{"x", e.x}, {"z", e.z}, {"circulation", e.circulation}});
     j["vortices"] = eddies;
-    if (writer) {
-        writer->writeArray("mean_flow/u", g.u, static_cast<std::size_t>(g.nz), static_cast<std::size_t>(g.nx));
-        writer->writeArray("mean_flow/w", g.w, static_cast<std::size_t>(g.nz), static_cast<std::size_t>(g.nx));
-        writer->writeArray("mean_flow/origin_cell", {g.x0, g.z0, g.cell}, 3, 1);
-    }
+    const auto nz = static_cast<std::size_t>(g.nz), nx = static_cast<std::size_t>(g.nx);
+    arrays.push_back({"mean_flow/u", g.u, nz, nx});
+    arrays.push_back({"mean_flow/w", g.w, nz, nx});
+    arrays.push_back({"mean_flow/origin_cell", {g.x0, g.z0, g.cell}, 3, 1});
 }
 
 }  // namespace emps

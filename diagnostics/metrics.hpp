@@ -1,6 +1,7 @@
 #pragma once
 // What a run measures besides the particles: scene metrics for summary.json
-// and scalar time series for the regression tests and plots.
+// and scalar time series for the regression tests and plots. Which metrics
+// a scene gets follows from its optional parts (still tank, column, channel).
 #include <array>
 #include <map>
 #include <memory>
@@ -15,8 +16,14 @@ namespace emps {
 
 using Series = std::vector<std::array<double, 2>>;  // [t, value]
 
+// An array that a diagnostic leaves for run.h5: rows x cols doubles at path.
+struct NamedArray {
+    std::string path;
+    std::vector<double> data;
+    std::size_t rows, cols;
+};
+
 class DropJetDiagnostics;
-class FrameWriter;
 class OpenChannel;
 
 class Metrics {
@@ -31,7 +38,7 @@ public:
     void atOutput(const Solver& s);
     // Early stop: the scene's own criterion says the run has what it needs.
     bool done() const;
-    void finish(nlohmann::json& summary, FrameWriter* writer) const;
+    void finish(nlohmann::json& summary, std::vector<NamedArray>& arrays) const;
     const std::map<std::string, Series>& series() const { return series_; }
     // Everything accumulated so far, for checkpoints.
     nlohmann::json state() const;
@@ -44,7 +51,7 @@ private:
 
     const Scene& scene_;
     double endTime_;
-    long sampleEvery_ = 10;
+    static constexpr long kSampleEvery = 10;  // steps: the still tank changes slowly, and a sample costs a pass
     std::map<std::string, Series> series_;
     double probeSum_ = 0, loadSum_ = 0, lastLoad_ = 0, levelSum_ = 0;
     long samples_ = 0;

@@ -1,16 +1,15 @@
 #pragma once
-// Diagnostics of the drop-jet scene (issue 3): time-averaged surface profile,
+// Diagnostics of the drop-jet scene: time-averaged surface profile,
 // discharges, tailwater depth, eddies of the mean flow, force on the step
-// face, and whether (and since when) the flow is steady.
+// face, and whether (and since when) the flow is steady. What is averaged
+// where comes from the scene's JetDiagnostics ([diagnostics] keys).
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "app/metrics.hpp"
+#include "diagnostics/metrics.hpp"
 #include "fluid/open_channel.hpp"
 
 namespace emps {
-
-class FrameWriter;
 
 struct MeanGrid {
     double x0 = 0, z0 = 0, cell = 0;
@@ -36,7 +35,7 @@ public:
     void atOutput(double t, std::map<std::string, Series>& series);
     // True once the flow is steady and the averaging window after it is full.
     bool done() const { return earlyStop_ && steadySince_ >= 0 && lastTime_ >= windowStart_ + window_ - 1e-9; }
-    void finish(nlohmann::json& summary, FrameWriter* writer) const;
+    void finish(nlohmann::json& summary, std::vector<NamedArray>& arrays) const;
     // The running sums, for checkpoints.
     nlohmann::json state() const;
     void restore(const nlohmann::json& j);
@@ -51,17 +50,18 @@ private:
 
     const Scene& scene_;
     const Channel& ch_;
-    double d_, window_, windowStart_, lastTime_ = 0;
+    const JetDiagnostics& spec_;
+    double d_, volume_, window_, windowStart_, lastTime_ = 0;
     long sampleEvery_;
     bool earlyStop_;
     double steadyTol_;
-    // Surface profile bins (1 cm) over the whole channel.
-    double binX0_, binDx_ = 0.01;
+    // Surface profile bins over the whole channel.
+    double binX0_, binDx_;
     int nBins_;
     std::vector<double> binBed_;
     std::vector<double> depthSum_;  // in the averaging window
     long windowSamples_ = 0;
-    std::vector<double> blockSum_, lastBlock_;  // 1 s blocks for the steadiness test
+    std::vector<double> blockSum_, lastBlock_;  // the steadiness test's block means
     long blockSamples_ = 0;
     double blockStart_ = 0;
     int steadyBlocks_ = 0;

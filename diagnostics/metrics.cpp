@@ -1,9 +1,9 @@
-#include "app/metrics.hpp"
+#include "diagnostics/metrics.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 
-#include "app/drop_jet_diagnostics.hpp"
+#include "diagnostics/drop_jet.hpp"
 #include "cases/case_file.hpp"
 
 namespace emps {
@@ -16,14 +16,14 @@ double kineticEnergy(const Particles& p, double particleMass) {
 }
 
 Metrics::Metrics(const Scene& scene, double endTime) : scene_(scene), endTime_(endTime) {
-    if (scene.type == "drop_jet") jet_ = std::make_unique<DropJetDiagnostics>(scene, endTime);
+    if (scene.channel && scene.jetDiagnostics) jet_ = std::make_unique<DropJetDiagnostics>(scene, endTime);
 }
 
 Metrics::~Metrics() = default;
 
 bool Metrics::samples(long step) const {
     if (jet_) return jet_->samples(step);
-    return scene_.type == "hydrostatic" && step % sampleEvery_ == 0;
+    return scene_.stillTank && step % kSampleEvery == 0;
 }
 
 bool Metrics::done() const { return jet_ && jet_->done(); }
@@ -34,7 +34,7 @@ bool Metrics::done() const { return jet_ && jet_->done(); }
 // acoustic sloshing of the weakly compressible column.
 double Metrics::bottomProbe(const Solver& s) const {
     const auto& p = s.particles();
-    const double d = s.params().spacing, w = scene_.tankWidth;
+    const double d = scene_.res.spacing, w = scene_.stillTank->width;
     double sum = 0.0;
     int n = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -60,15 +60,14 @@ double Metrics::bedLoad(const Solver& s) const {
     double fz = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.kind[i] != Kind::Fluid && p.pos[i][kUp] < 0.0) fz += f[i][kUp];
-    return -fz / scene_.tankWidth;
+    return -fz / scene_.stillTank->width;
 }
 
 namespace {
 // Free-surface level of the tank (m): the mean top edge of the fluid columns
 // (width d) in the outer fifths of the tank, away from anything floating in the middle.
-double waterLevel(const Solver& s, double width) {
+double waterLevel(const Solver& s, double width, double d) {
     const auto& p = s.particles();
-    const double d = s.params().spacing;
     const int n = static_cast<int>(std::lround(width / d));
     std::vector<double> top(static_cast<std::size_t>(n), -1e30);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -91,19 +90,19 @@ double Metrics::front(const Solver& s) const {
     double xmax = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.kind[i] == Kind::Fluid) xmax = std::max(xmax, p.pos[i][0]);
-    return xmax + 0.5 * s.params().spacing;
+    return xmax + 0.5 * scene_.res.spacing;
 }
 
 void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
     time_ = s.time();
     if (!samples(s.steps())) return;
     if (jet_ && oc) jet_->sample(s, *oc);
-    if (scene_.type == "hydrostatic") {
+    if (scene_.stillTank) {
         lastLoad_ = bedLoad(s);
         if (s.time() >= 0.5 * endTime_) {
             probeSum_ += bottomProbe(s);
             loadSum_ += lastLoad_;
-            levelSum_ += waterLevel(s, scene_.tankWidth);
+            levelSum_ += waterLevel(s, scene_.stillTank->width, scene_.res.spacing);
             ++samples_;
         }
     }
@@ -111,13 +110,13 @@ void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
 
 void Metrics::atOutput(const Solver& s) {
     const double t = s.time();
-    const double mass = s.params().density * std::pow(s.params().spacing, kDim);
+    const double mass = scene_.fluid.density * scene_.res.volume;
     series_["kinetic_energy"].push_back({t, kineticEnergy(s.particles(), mass)});
-    if (scene_.type == "hydrostatic") {
+    if (scene_.stillTank) {
         series_["bottom_pressure"].push_back({t, lastLoad_});  // the latest sample
         series_["bottom_pressure_probe"].push_back({t, bottomProbe(s)});
     }
-    if (scene_.type == "dam_break") series_["front"].push_back({t, front(s)});
+    if (scene_.column) series_["front"].push_back({t, front(s)});
     if (jet_) jet_->atOutput(t, series_);
 }
 
@@ -138,7 +137,7 @@ void Metrics::restore(const nlohmann::json& j) {
     j.at("time").get_to(time_);
     if (jet_) jet_->restore(j.at("drop_jet"));
     // The still tank averages over the last half of the run: a later end moves that window.
-    if (scene_.type == "hydrostatic" && j.at("end_time").get<double>() != endTime_) {
+    if (scene_.stillTank && j.at("end_time").get<double>() != endTime_) {
         if (time_ >= 0.5 * endTime_)
             throw CaseError(fmt::format("--resume: with this end time the bottom pressure is averaged from {:.6g} s, "
                                         "before the checkpoint at {:.6g} s; choose an end later than {:.6g} s",
@@ -148,18 +147,18 @@ void Metrics::restore(const nlohmann::json& j) {
     }
 }
 
-void Metrics::finish(nlohmann::json& summary, FrameWriter* writer) const {
-    if (jet_) jet_->finish(summary, writer);
-    if (scene_.type == "hydrostatic") {
+void Metrics::finish(nlohmann::json& summary, std::vector<NamedArray>& arrays) const {
+    if (jet_) jet_->finish(summary, arrays);
+    if (scene_.stillTank) {
         const double rho = scene_.fluid.density, g = std::abs(scene_.fluid.gravity[kUp]);
         summary["bottom_pressure"] = samples_ ? loadSum_ / samples_ : 0.0;
         summary["bottom_pressure_probe"] = samples_ ? probeSum_ / samples_ : 0.0;
-        summary["bottom_pressure_expected"] = rho * g * scene_.waterDepth;
-        summary["water_depth"] = scene_.waterDepth;
+        summary["bottom_pressure_expected"] = rho * g * scene_.stillTank->depth;
+        summary["water_depth"] = scene_.stillTank->depth;
         summary["water_level"] = samples_ ? levelSum_ / samples_ : 0.0;
     }
-    if (scene_.type == "dam_break") {
-        summary["column_width"] = scene_.columnWidth;
+    if (scene_.column) {
+        summary["column_width"] = scene_.column->width;
         summary["front"] = series_.count("front") ? series_.at("front") : Series{};
     }
 }

@@ -1,0 +1,21 @@
+#pragma once
+// The blocks' part of summary.json and run.h5: per block where it started
+// and ended, how far it went, when it first moved, whether it was dislodged.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cases/scene.hpp"
+#include "diagnostics/metrics.hpp"
+
+namespace emps {
+
+// The columns of /blocks/N/series in run.h5, one row per output time.
+inline constexpr std::size_t kBlockSeriesColumns = 11;
+
+nlohmann::json blockSummary(const Rigid& rigid, const BlockCoupling& blocks, std::vector<NamedArray>& arrays);
+// Series blockN_x, blockN_z, blockN_angle, blockN_fz at output times.
+void addBlockSeries(const BlockCoupling& blocks, std::map<std::string, Series>& series);
+
+}  // namespace emps

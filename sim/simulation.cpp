@@ -1,0 +1,125 @@
+#include "sim/simulation.hpp"
+
+#include <stdexcept>
+
+#include "coupling/blocks.hpp"
+#include "diagnostics/blocks.hpp"
+#include "fluid/open_channel.hpp"
+
+namespace emps {
+
+namespace {
+OpenChannelSpec openChannelSpec(const Channel& c) {
+    OpenChannelSpec o;
+    o.inletX = -c.upstreamLength;
+    o.inletBed = c.stepHeight;
+    o.depth = c.inflowDepth;
+    o.velocity = c.inflowVelocity;
+    o.bufferLayers = c.bufferLayers;
+    o.outletX = c.downstreamLength;
+    if (c.outlet == "level") {
+        o.targetDepth = c.targetDepth;
+        o.sinkX0 = c.downstreamLength - c.sillLength;
+        o.sinkX1 = c.downstreamLength;
+        o.stationX = c.tailwaterStation;
+        o.stationBed = c.bedDrop > 0 && c.tailwaterStation > c.apronLength ? -c.bedDrop : 0.0;
+        o.controlTime = c.controlTime;
+    }
+    return o;
+}
+
+std::unique_ptr<BlockCoupling> makeBlocks(const Scene& scene) {
+    const Rigid& r = *scene.rigid;
+    std::vector<Box> fixed;
+    for (const auto& sh : scene.geometry.solids) fixed.push_back(sh.box);
+    auto blocks = std::make_unique<BlockCoupling>(r.blocks, fixed, scene.res.spacing, scene.fluid.gravity, r.substeps,
+                                                  r.margin, r.solverIterations);
+    blocks->setUplift(r.uplift, scene.fluid.density, scene.res.re);
+    blocks->setReleaseTime(r.releaseTime);
+    return blocks;
+}
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, double endTime, std::optional<SimState> resumed) : scene_(scene) {
+    Particles initial = scene.particles;
+    if (scene.channel) {
+        channel_ = std::make_unique<OpenChannel>(openChannelSpec(*scene.channel), scene.res.spacing);
+        channel_->initialise(initial);
+    }
+    if (scene.rigid) {
+        blocks_ = makeBlocks(scene);
+        blocks_->addParticles(initial);
+    }
+    if (resumed) {
+        // The fresh particles only size the reserve that the inflow grows into.
+        const std::size_t room = initial.capacity();
+        initial = std::move(resumed->particles);
+        initial.reserve(room);
+    }
+    solver_ = std::make_unique<Solver>(scene.fluid, std::move(initial), scene.domain);
+    metrics_ = std::make_unique<Metrics>(scene, endTime);
+    if (!resumed) return;
+    if (channel_.operator bool() != resumed->channel.has_value() || blocks_.operator bool() != resumed->blocks.has_value())
+        throw std::invalid_argument("the saved state has other parts (open channel, blocks) than the scene");
+    solver_->setClock(resumed->time, resumed->steps, resumed->rebuilds, resumed->compactions);
+    solver_->resumePairs(resumed->search);
+    if (channel_) channel_->restore(*resumed->channel);
+    if (blocks_) blocks_->restore(*resumed->blocks);
+    metrics_->restore(resumed->metrics);
+}
+
+Simulation::~Simulation() = default;
+
+// The coupled order: the fluid step (with the boundary loads summed where
+// blocks or a sampling diagnostic need them), then the blocks move under
+// those loads, then the open channel adds, releases and removes particles,
+// then the diagnostics sample the step's end state.
+std::size_t Simulation::step() {
+    solver_->setBoundaryForces(blocks_ || metrics_->samples(solver_->steps() + 1));
+    solver_->step();
+    const std::size_t advanced = solver_->particles().size();
+    const double dt = scene_.fluid.dt;
+    if (blocks_) blocks_->afterStep(solver_->editParticles(), solver_->boundaryForce(), dt, solver_->time());
+    if (channel_) channel_->afterStep(solver_->editParticles(), dt);
+    metrics_->afterStep(*solver_, channel_.get());
+    return advanced;
+}
+
+void Simulation::record() {
+    metrics_->atOutput(*solver_);
+    if (blocks_) blocks_->record(solver_->time());
+}
+
+SimState Simulation::state() const {
+    SimState s;
+    s.particles = solver_->particles();
+    s.time = solver_->time();
+    s.steps = solver_->steps();
+    s.rebuilds = solver_->neighbourRebuilds();
+    s.compactions = solver_->pairCompactions();
+    s.search = solver_->searchState();
+    if (channel_) s.channel = channel_->state();
+    if (blocks_) s.blocks = blocks_->state();
+    s.metrics = metrics_->state();
+    return s;
+}
+
+void Simulation::finish(nlohmann::json& j, std::map<std::string, Series>& series, std::vector<NamedArray>& arrays) const {
+    j["steps"] = solver_->steps();
+    j["particles"] = solver_->particles().size();
+    j["fluid_particles"] = solver_->particles().count(Kind::Fluid);
+    j["simulated_time"] = solver_->time();
+    j["neighbour_rebuilds"] = solver_->neighbourRebuilds();
+    j["pair_list_compactions"] = solver_->pairCompactions();
+    if (channel_) {
+        j["inflow_particles_added"] = channel_->added();
+        j["outflow_particles_removed"] = channel_->removed();
+        if (scene_.channel->outlet == "level") j["outlet_crest"] = channel_->crest();
+    }
+    metrics_->finish(j, arrays);
+    if (blocks_) j["blocks"] = blockSummary(*scene_.rigid, *blocks_, arrays);
+    series = metrics_->series();
+    if (blocks_) addBlockSeries(*blocks_, series);
+}
+
+}  // namespace emps
