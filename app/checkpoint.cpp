@@ -28,7 +28,7 @@ void writeCheckpoint(const std::string& dir, const Checkpoint& c) {
     if (s.search.needs.size() == p.size()) h5::writeField(f, "search_needs", s.search.needs);
     h5::attrDoubles(f, "time", {s.time});
     nlohmann::json head = c.run;
-    head.update(countersToJson(s));
+    head.update(stateToJson(s));
     head["steps"] = s.steps;
     head["next_id"] = p.nextId;
     // CBOR keeps every double exactly, infinities and NaN included.
@@ -54,7 +54,7 @@ Checkpoint readCheckpoint(const std::string& dir) {
         std::vector<std::uint8_t> bytes;
         h5::readField(f, "state_cbor", bytes);
         nlohmann::json head = nlohmann::json::from_cbor(bytes);
-        countersFromJson(head, s);
+        stateFromJson(head, s);
         s.steps = head.at("steps").get<long>();
         p.nextId = head.at("next_id").get<std::int64_t>();
         for (const char* k : kSimKeys) head.erase(k);

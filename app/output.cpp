@@ -7,6 +7,8 @@
 #include <fmt/os.h>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <type_traits>
 
 namespace emps {
 
@@ -118,7 +120,18 @@ void FrameWriter::writeArray(const std::string& path, const std::vector<double>&
     check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
 }
 
+namespace {
+// XDMF's name for a field's element type.
+template <class T>
+std::string xdmfNumberType() {
+    if constexpr (std::is_same_v<T, Kind> || std::is_same_v<T, std::uint8_t>) return "NumberType=\"UChar\" Precision=\"1\"";
+    else if constexpr (std::is_integral_v<T>) return fmt::format("NumberType=\"Int\" Precision=\"{}\"", sizeof(T));
+    else return "NumberType=\"Float\" Precision=\"8\"";
+}
+}  // namespace
+
 void FrameWriter::writeXdmf() const {
+    const Particles none;  // the field list's element types, for the attributes' types
     // Written to a temporary and renamed: a reader never sees half a file.
     const std::string tmp = dir_ + "/run.xmf.tmp";
     {
@@ -133,16 +146,15 @@ void FrameWriter::writeXdmf() const {
             out.print("<Geometry GeometryType=\"{}\">\n<DataItem Dimensions=\"{} {}\" NumberType=\"Float\" Precision=\"8\" "
                       "Format=\"HDF\">{}/position</DataItem>\n</Geometry>\n",
                       kDim == 2 ? "XY" : "XYZ", n, kDim, g);
-            out.print("<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n<DataItem Dimensions=\"{} {}\" "
-                      "NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{}/velocity</DataItem>\n</Attribute>\n",
-                      n, kDim, g);
-            for (const char* s : {"pressure", "number_density"})
-                out.print("<Attribute Name=\"{0}\" AttributeType=\"Scalar\" Center=\"Node\">\n<DataItem Dimensions=\"{1}\" "
-                          "NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{2}/{0}</DataItem>\n</Attribute>\n",
-                          s, n, g);
-            out.print("<Attribute Name=\"kind\" AttributeType=\"Scalar\" Center=\"Node\">\n<DataItem Dimensions=\"{}\" "
-                      "NumberType=\"UChar\" Precision=\"1\" Format=\"HDF\">{}/kind</DataItem>\n</Attribute>\n",
-                      n, g);
+            forEachField(none, [&](FieldInfo info, const auto& field) {
+                using T = typename std::decay_t<decltype(field)>::value_type;
+                if (!info.inFrames || std::string_view(info.name) == "position") return;
+                const bool vector = h5::valuesPer<T>() > 1;
+                const std::string dims = vector ? fmt::format("{} {}", n, kDim) : fmt::format("{}", n);
+                out.print("<Attribute Name=\"{0}\" AttributeType=\"{1}\" Center=\"Node\">\n<DataItem Dimensions=\"{2}\" "
+                          "{3} Format=\"HDF\">{4}/{0}</DataItem>\n</Attribute>\n",
+                          info.name, vector ? "Vector" : "Scalar", dims, xdmfNumberType<T>(), g);
+            });
             out.print("</Grid>\n");
         }
         out.print("</Grid>\n</Domain>\n</Xdmf>\n");

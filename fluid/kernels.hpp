@@ -1,6 +1,6 @@
 #pragma once
-// Pure formulas of the E-MPS scheme (SPEC.md; Koshizuka & Oka 1996; the
-// source paper's eqs. 3-10). The loops that apply them are in solver.cpp.
+// Pure formulas of the E-MPS scheme (docs/scheme.md; Koshizuka & Oka 1996;
+// the source paper's eqs. 3-10). The loops that apply them are in solver.cpp.
 #include <cmath>
 
 namespace emps {
@@ -13,9 +13,8 @@ inline double weight(double r, double re) { return r < re ? re / r + r / re - 2.
 
 // Both weights from the squared distance, for the hot loops: one square root
 // and one division, no branch. A branch on r < r_e is mispredicted for the
-// ~1/6 of listed pairs that lie in the skin, and each miss discards the
-// square roots and divisions in flight (measured with the half-pair sums:
-// 1.3-1.4x faster this way).
+// listed pairs that lie in the skin, and each miss discards the square roots
+// and divisions in flight.
 struct PairWeights {
     double w;           // w(r)
     double gradOverR2;  // w_grad(r) / r^2

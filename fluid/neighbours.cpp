@@ -308,8 +308,8 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
 
 // One parallel region, as buildPairs: each thread renames its share of the
 // old rows (thread 0 in place, the others into their buffers) and notes the
-// new rows' lengths; then joinRows. Serial, the renaming cost a third of a
-// search in the drop jet.
+// new rows' lengths; then joinRows. Serial, the renaming would cost a good
+// part of a search.
 void compactPairs(PairList& pl, const std::vector<std::uint32_t>& newIndex) {
     const std::size_t rows = pl.rows();
     std::uint32_t kept = 0;  // rows after the compaction

@@ -35,8 +35,8 @@ void OpenChannel::initialise(Particles& p) const {
     p.reserve(p.size() * 3 + 1024);
 }
 
-// The open channel's passes run every step, and serial they held the other
-// thread idle for 2% of a drop-jet run; their results are counts and flags,
+// The open channel's passes run every step, so they are parallel (a serial
+// pass holds the other threads idle); their results are counts and flags,
 // the same at any thread count.
 double depthAt(const Particles& p, double x, double d) {
     long n = 0;
@@ -73,8 +73,8 @@ void OpenChannel::afterStep(Particles& p, double dt) {
         crest_ = std::max(crest_, spec_.stationBed);
     }
     // The particles that have crossed the end of the buffer are released,
-    // in the pass that flags the outflow (a pass of its own cost a fork and a
-    // join per step). The new columns are inflow: neither released nor
+    // in the pass that flags the outflow (a pass of its own would cost a fork
+    // and a join per step). The new columns are inflow: neither released nor
     // flagged, and the station's depth counts inflow and fluid alike.
     const std::size_t n = p.size();
     flag_.resize(n);

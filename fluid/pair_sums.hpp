@@ -90,8 +90,8 @@ private:
     }
 
     // The pair term and the finish come by value: their captures are then
-    // locals that stay in registers (through a reference they were loaded
-    // again for every pair, +4% of a step).
+    // locals that stay in registers (through a reference they would be
+    // loaded again for every pair).
     template <class F, class W>
     void sumBlock(const PairList& pl, std::size_t b, std::vector<T>& out, const T zero, F pair, W weights) {
         const std::uint32_t* __restrict idx = pl.index.data();

@@ -3,9 +3,8 @@
 // SSE2 registers. Each lane does the operations of PairKernel in the same
 // order (no FMA in the build), so the bits are those of one pair at a time.
 // The density sum waits on its square roots and divisions, and a packed one
-// takes the time of one: the sum alone ran 36% faster, a dam-break step 7%.
-// The Laplacian's weights this way were slower: they would be computed for
-// the pairs with no fluid too, which its sum skips.
+// takes the time of one. The Laplacian does not use them: they would be
+// computed for the pairs with no fluid too, which its sum skips.
 #include <cstdint>
 
 #include "fluid/dim.hpp"

@@ -90,12 +90,12 @@ bool sameRole(Kind a, Kind b) { return a == b || (isWater(a) && isWater(b)); }
 
 // At the start of every step: the conditions above in one parallel pass. Two
 // changes of the open channel keep the pairs: released inflow particles, and
-// removed particles (outflow), whose pairs are dropped from the list: two
-// searches in five fewer in the drop jet.
+// removed particles (outflow), whose pairs are dropped from the list
+// instead of searched again.
 bool Solver::reusePairs() {
     // Unless someone else has had the particles, they are those of the search
     // in the same roles, and the correction has measured their distance
-    // from it: no pass (at 2 threads it cost a fork and a join per step).
+    // from it: no pass, and so no fork and join.
     if (!edited_ && endShift_ >= 0.0) return !pastHalfSkin(endShift_);
     const std::size_t n = p_.size();
     if (n < built_.id.size() && !dropRemoved()) return false;
@@ -182,7 +182,7 @@ void Solver::resumePairs(const SearchState& search) {
 // fluid pairs' viscous terms, m nu <lap u>_j summed over those pairs
 // (m = rho0 d^dim). The prediction of particle i runs as soon as its
 // Laplacian is complete, in the viscous sum's parallel region: a pass of its
-// own cost a fork and a join per step, ~4% of a step at 2 threads.
+// own would cost a fork and a join per step.
 // Outside a parallel region, or inside one by every thread (step()).
 void Solver::viscosityAndPredict() {
     const std::size_t n = p_.size();
@@ -280,8 +280,8 @@ void Solver::prepareSums() {
 }
 
 // Steps 1-3 in one parallel region while the pairs hold at r*: two barriers
-// instead of two forks and joins (a fork and join costs 2.9 us at 2 threads
-// on the benchmark VM, a barrier 1.4 us). The density needs every pair
+// instead of two forks and joins, which cost about twice as much
+// (docs/benchmarks.md). The density needs every pair
 // within r_e at r*: past half the skin, every thread leaves the region, and
 // the search and steps 2-3 run in regions of their own.
 void Solver::step() {

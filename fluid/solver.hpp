@@ -1,5 +1,6 @@
 #pragma once
-// The E-MPS time step (SPEC.md). One place states the order of a step.
+// The E-MPS time step (docs/scheme.md). One place states the order of a
+// fluid step; sim/simulation.cpp states the coupled step around it.
 #include <optional>
 #include <string>
 #include <vector>

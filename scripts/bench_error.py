@@ -8,7 +8,7 @@ usage: bench_error.py CLI OUTDIR [--quick]
   --quick the three coarsest resolutions only (a few minutes)
 
 References: the still tank against rho g H; the dam-break front against
-Martin & Moyce (1952) (../shared/data), mean |Z - Z_MM| / Z_MM over their
+Martin & Moyce (1952) (tests/data), mean |Z - Z_MM| / Z_MM over their
 points with 0.5 < T < 3; the drop jet against the paper's tailwater
 11.27 cm (|h / 11.27 cm - 1|, after 10 s).
 """
@@ -51,7 +51,7 @@ def cases(quick):
 
 
 def martin_moyce():
-    rows = [l for l in open(os.path.join(ROOT, "..", "shared", "data", "martin_moyce_1952_n2.csv")) if l[0].isdigit()]
+    rows = [l for l in open(os.path.join(ROOT, "tests", "data", "martin_moyce_1952_n2.csv")) if l[0].isdigit()]
     return [tuple(map(float, r.split(","))) for r in rows]
 
 

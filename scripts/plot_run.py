@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SHARED = os.environ.get("EMPS_SHARED", os.path.join(HERE, "..", "..", "shared"))
+DATA = os.path.join(HERE, "..", "tests", "data")  # reference data shipped with the repository
 FLUID, WALL, DUMMY, BLOCK, INFLOW = 0, 1, 2, 3, 4
 
 
@@ -77,7 +77,7 @@ def dam_break(out, s, h5):
     front = np.array(s["front"])
     fig, ax = plt.subplots(figsize=(6, 4.5))
     ax.plot(front[:, 0] * np.sqrt(2 * g / a), front[:, 1] / a, "b-", label="E-MPS")
-    ref = os.path.join(SHARED, "data", "martin_moyce_1952_n2.csv")
+    ref = os.path.join(DATA, "martin_moyce_1952_n2.csv")
     if os.path.exists(ref):
         d = read_csv(ref)
         ax.plot(d["T"], d["Z"], "ko", label="Martin & Moyce (1952), n$^2$ = 2")

@@ -59,7 +59,7 @@ Simulation::Simulation(const Scene& scene, double endTime, std::optional<SimStat
     solver_ = std::make_unique<Solver>(scene.fluid, std::move(initial), scene.domain);
     metrics_ = std::make_unique<Metrics>(scene, endTime);
     if (!resumed) return;
-    if (channel_.operator bool() != resumed->channel.has_value() || blocks_.operator bool() != resumed->blocks.has_value())
+    if (static_cast<bool>(channel_) != resumed->channel.has_value() || static_cast<bool>(blocks_) != resumed->blocks.has_value())
         throw std::invalid_argument("the saved state has other parts (open channel, blocks) than the scene");
     solver_->setClock(resumed->time, resumed->steps, resumed->rebuilds, resumed->compactions);
     solver_->resumePairs(resumed->search);

@@ -4,7 +4,7 @@
 
 namespace emps {
 
-nlohmann::json countersToJson(const SimState& s) {
+nlohmann::json stateToJson(const SimState& s) {
     nlohmann::json j = {{"rebuilds", s.rebuilds}, {"compactions", s.compactions}, {"metrics", s.metrics}};
     if (const auto& c = s.channel)
         j["channel"] = {{"shift", c->shift}, {"crest", c->crest}, {"station_depth", c->stationDepth},
@@ -13,7 +13,7 @@ nlohmann::json countersToJson(const SimState& s) {
     return j;
 }
 
-void countersFromJson(const nlohmann::json& j, SimState& s) {
+void stateFromJson(const nlohmann::json& j, SimState& s) {
     s.rebuilds = j.at("rebuilds").get<long>();
     s.compactions = j.value("compactions", 0L);
     s.metrics = j.at("metrics");

@@ -23,7 +23,7 @@ struct SimState {
 
 // All but the particles, the search and the clock, which a checkpoint
 // stores as datasets and attributes of their own.
-nlohmann::json countersToJson(const SimState& s);
-void countersFromJson(const nlohmann::json& j, SimState& s);
+nlohmann::json stateToJson(const SimState& s);
+void stateFromJson(const nlohmann::json& j, SimState& s);
 
 }  // namespace emps

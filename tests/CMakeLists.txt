@@ -1,13 +1,18 @@
 include(GoogleTest)
 
-add_executable(unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/case_file_test.cpp
-               unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp unit/fault_test.cpp unit/cli_test.cpp)
+# The fluid core's tests link the fluid library alone: the build shows that it stands without the rest.
+add_executable(fluid_unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/fault_test.cpp)
+target_link_libraries(fluid_unit_tests PRIVATE emps_fluid GTest::gtest_main)
+gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS unit)
+
+add_executable(unit_tests unit/case_file_test.cpp unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp
+               unit/cli_test.cpp unit/simulation_test.cpp)
 target_link_libraries(unit_tests PRIVATE emps_run emps_rigid GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" EMPS_CLI="$<TARGET_FILE:emps_cli>")
 add_dependencies(unit_tests emps_cli)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
-# Tests that run cases find them (and ../shared/data) through EMPS_SOURCE_DIR.
+# Tests that run cases find them (and tests/data) through EMPS_SOURCE_DIR.
 function(emps_case_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE emps_run fmt::fmt GTest::gtest_main)

@@ -88,3 +88,25 @@ TEST(CaseFile, MissingFileIsNamed) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/case.toml"), std::string::npos);
     }
 }
+
+// The drop jet's analysis windows are case keys; a bad one is named.
+TEST(CaseFile, DiagnosticsWindowsAreKeysWithChecks) {
+    const std::string path = std::string(EMPS_SOURCE_DIR) + "/cases/drop_jet.toml";
+    const Scene s = buildScene(loadCaseTable(path, {"diagnostics.judged_region=[0.0, 0.5]", "diagnostics.profile_bin=0.02"}));
+    ASSERT_TRUE(s.channel && s.jetDiagnostics && !s.stillTank && !s.rigid);
+    EXPECT_EQ(s.jetDiagnostics->regionX0, 0.0);
+    EXPECT_EQ(s.jetDiagnostics->regionX1, 0.5);
+    EXPECT_EQ(s.jetDiagnostics->profileBin, 0.02);
+    EXPECT_EQ(s.jetDiagnostics->jetX0, 0.1);  // the default
+    for (const std::string bad : {"diagnostics.judged_region=[0.8, -0.1]", "diagnostics.bottom_jet_x=[0.1]",
+                                  "diagnostics.sample_interval=1e-6", "outlet.control_time=0"}) {
+        const std::string key = bad.substr(0, bad.find('='));
+        try {
+            buildScene(loadCaseTable(path, {bad, "outlet.type=\"level\"", "outlet.target_depth=0.11",
+                                            "outlet.sink_length=0.1"}));
+            ADD_FAILURE() << bad << " was accepted";
+        } catch (const CaseError& e) {
+            EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+        }
+    }
+}

@@ -15,8 +15,8 @@ struct Point {
 };
 
 std::vector<Point> martinMoyce() {
-    // ../shared/data beside the repository (read-only reference data).
-    const std::string path = std::string(EMPS_SOURCE_DIR) + "/../shared/data/martin_moyce_1952_n2.csv";
+    // Digitised data shipped in tests/data (the file names its source).
+    const std::string path = std::string(EMPS_SOURCE_DIR) + "/tests/data/martin_moyce_1952_n2.csv";
     std::ifstream in(path);
     // Without the data the comparison below would pass over an empty list.
     if (!in) throw std::runtime_error("no Martin & Moyce data at " + path);

@@ -1,0 +1,73 @@
+// The Simulation object: a simulation built from another's state() continues
+// bit for bit, with the blocks and the diagnostics' sums; and the scene's
+// optional parts decide which parts it runs.
+#include <gtest/gtest.h>
+
+#include "cases/case_file.hpp"
+#include "sim/simulation.hpp"
+#include "tank_case.hpp"
+
+using namespace emps;
+
+namespace {
+// The small still tank with a floating block in it.
+Scene tankWithBlock() {
+    toml::table t = parseCaseText(kTank);
+    applyOverride(t, "particles.spacing=0.01");
+    applyOverride(t, "time.dt=1e-4");
+    toml::table block;
+    block.insert("center", toml::array{0.1, 0.1});
+    block.insert("size", toml::array{0.04, 0.04});
+    block.insert("density", 500.0);
+    block.insert("friction", 0.5);
+    t.insert("blocks", toml::array{block});
+    return buildScene(t);
+}
+
+void expectSame(const Particles& a, const Particles& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a.id[i], b.id[i]);
+        ASSERT_EQ(a.pos[i], b.pos[i]) << "particle " << i;
+        ASSERT_EQ(a.vel[i], b.vel[i]) << "particle " << i;
+        ASSERT_EQ(a.pressure[i], b.pressure[i]) << "particle " << i;
+    }
+}
+}  // namespace
+
+TEST(Simulation, ContinuesBitForBitFromItsState) {
+    const Scene scene = tankWithBlock();
+    ASSERT_TRUE(scene.rigid && scene.stillTank && !scene.channel);
+    Simulation through(scene, 0.02);
+    for (int k = 0; k < 100; ++k) through.step();
+    through.record();
+    SimState saved = through.state();
+    // The state survives its JSON form (what a checkpoint stores besides the particles).
+    SimState copy = saved;
+    stateFromJson(stateToJson(saved), copy);
+    EXPECT_EQ(stateToJson(copy), stateToJson(saved));
+    Simulation resumed(scene, 0.02, std::move(copy));
+    EXPECT_EQ(resumed.steps(), 100);
+    for (int k = 0; k < 100; ++k) {
+        through.step();
+        resumed.step();
+    }
+    expectSame(through.particles(), resumed.particles());
+    nlohmann::json a, b;
+    std::map<std::string, Series> sa, sb;
+    std::vector<NamedArray> xa, xb;
+    through.record();
+    resumed.record();
+    through.finish(a, sa, xa);
+    resumed.finish(b, sb, xb);
+    EXPECT_EQ(a, b);
+    ASSERT_EQ(xa.size(), 1u);  // the block's series, and no mean-flow grid without a channel
+    EXPECT_EQ(xa[0].path, "blocks/0/series");
+}
+
+TEST(Simulation, RefusesAStateWithOtherParts) {
+    const Scene withBlock = tankWithBlock();
+    const Scene plain = buildScene(parseCaseText(kTank));
+    Simulation sim(plain, 0.1);
+    EXPECT_THROW(Simulation(withBlock, 0.1, sim.state()), std::invalid_argument);
+}
