@@ -13,7 +13,7 @@ std::string checkpointPath(const std::string& dir) { return dir + "/checkpoint.h
 
 namespace {
 // The keys of the CBOR header that are the simulation's, not the run's.
-constexpr const char* kSimKeys[] = {"rebuilds", "compactions", "metrics", "channel", "blocks", "steps", "next_id"};
+constexpr const char* kSimKeys[] = {"rebuilds", "compactions", "metrics", "channel", "blocks", "probes", "steps", "next_id"};
 }  // namespace
 
 void writeCheckpoint(const std::string& dir, const Checkpoint& c) {

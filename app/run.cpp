@@ -4,6 +4,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fmt/os.h>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "app/checkpoint.hpp"
 #include "app/output.hpp"
 #include "cases/case_file.hpp"
+#include "diagnostics/probes.hpp"
 #include "fluid/parallel.hpp"
 #include "sim/simulation.hpp"
 
@@ -100,6 +102,24 @@ private:
     Clock::time_point start_ = Clock::now(), last_ = start_;
 };
 
+// probes.csv: one row per probe sample; value is the pressure (Pa), the
+// level (m) or u (m/s), w the vertical velocity (velocity probes only).
+void writeProbesCsv(const std::string& path, const Probes& probes) {
+    const std::string tmp = path + ".tmp";
+    {
+        auto out = fmt::output_file(tmp);
+        out.print("probe,quantity,t,value,w\n");
+        for (std::size_t k = 0; k < probes.specs().size(); ++k) {
+            const auto& s = probes.specs()[k];
+            const auto& v = probes.series()[k];
+            for (std::size_t i = 0; i < v.t.size(); ++i)
+                out.print("{},{},{:.9g},{:.9g},{}\n", s.name, probeQuantityName(s.quantity), v.t[i], v.value[i],
+                          v.w.empty() ? std::string() : fmt::format("{:.9g}", v.w[i]));
+        }
+    }
+    std::filesystem::rename(tmp, path);
+}
+
 // summary.json: the run's own keys, then the simulation's results.
 void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double wall, double particleSteps,
                FrameWriter* writer, const RunOptions& opt) {
@@ -118,6 +138,7 @@ void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double
     if (opt.outDir.empty()) return;
     std::filesystem::create_directories(opt.outDir);
     writeJson(opt.outDir + "/summary.json", j);
+    if (sim.probes()) writeProbesCsv(opt.outDir + "/probes.csv", *sim.probes());
 }
 }  // namespace
 

@@ -135,6 +135,28 @@ void readBlocks(const CaseReader& in, Scene& s) {
     if (!r.blocks.empty()) s.rigid = std::move(r);
 }
 
+// [[probes]]: gauges in any scene.
+void readProbes(const CaseReader& in, Scene& s) {
+    const Box e = extent(s.geometry);
+    for (std::size_t k = 0; k < in.arrayLength("probes"); ++k) {
+        const std::string key = fmt::format("probes.{}.", k);
+        ProbeSpec p;
+        p.name = in.text(key + "name");
+        for (const auto& other : s.probes)
+            if (other.name == p.name) in.fail(key + "name", fmt::format("'{}' names two probes", p.name));
+        p.position = in.vec(key + "position");
+        if (!e.contains(p.position)) in.fail(key + "position", "lies outside the scene");
+        const std::string q = in.text(key + "quantity");
+        if (q == "pressure") p.quantity = ProbeSpec::Pressure;
+        else if (q == "velocity") p.quantity = ProbeSpec::Velocity;
+        else if (q == "level") p.quantity = ProbeSpec::Level;
+        else in.fail(key + "quantity", fmt::format("must be \"pressure\", \"velocity\" or \"level\" (got \"{}\")", q));
+        p.interval = in.nonNegative(key + "interval", 0.0);
+        if (p.interval > 0 && p.interval < s.fluid.dt) in.fail(key + "interval", "must be 0 (every step) or at least one time step");
+        s.probes.push_back(p);
+    }
+}
+
 // The scene registry: the one place that knows the scene kinds by name.
 using SceneBuilder = void (*)(const CaseReader&, Scene&);
 const std::map<std::string, SceneBuilder>& sceneBuilders() {
@@ -156,6 +178,7 @@ Scene buildScene(const toml::table& root) {
     }
     builder->second(in, s);
     readBlocks(in, s);
+    readProbes(in, s);
     checkLimits(in, s);  // before the particles are made: a refused case costs nothing
     in.rejectUnknown();
     s.particles = buildParticles(s.geometry, s.fluid.spacing, s.res.re);
@@ -178,6 +201,15 @@ Scene buildScene(const toml::table& root) {
     s.domain.hi[kUp] += e.hi[kUp] - e.lo[kUp];
     s.resolved = root;
     return s;
+}
+
+const char* probeQuantityName(ProbeSpec::Quantity q) {
+    switch (q) {
+        case ProbeSpec::Pressure: return "pressure";
+        case ProbeSpec::Velocity: return "velocity";
+        case ProbeSpec::Level: return "level";
+    }
+    return "?";
 }
 
 std::string describe(const Scene& s) {

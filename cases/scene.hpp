@@ -65,6 +65,16 @@ struct Rigid {
     double dislodgedAngle = 0.5236;  // rad (30 degrees): or rotated this far
 };
 
+// A gauge ([[probes]]): diagnostics/probes.hpp says what each quantity reads.
+struct ProbeSpec {
+    enum Quantity { Pressure, Velocity, Level };
+    std::string name;
+    Vec position = Vec::Zero();  // m; a level probe uses only x
+    Quantity quantity = Pressure;
+    double interval = 0;  // s between samples; 0: every step
+};
+const char* probeQuantityName(ProbeSpec::Quantity q);
+
 struct Scene {
     std::string name;
     std::string type;  // the scene builder's name (scene registry), echoed in summary.json
@@ -81,6 +91,7 @@ struct Scene {
     std::optional<Channel> channel;
     std::optional<JetDiagnostics> jetDiagnostics;
     std::optional<Rigid> rigid;  // present when the case has blocks
+    std::vector<ProbeSpec> probes;
     toml::table resolved;  // the case after overrides, echoed into the output
 };
 

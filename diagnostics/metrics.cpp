@@ -93,6 +93,23 @@ double Metrics::front(const Solver& s) const {
     return xmax + 0.5 * scene_.res.spacing;
 }
 
+// The still tank's pressure profile: the fluid pressure binned by height in
+// layers one spacing thick (centres at (k + 1/2) d, where the lattice puts
+// the particles) over the middle half of the tank.
+void Metrics::addProfile(const Solver& s) {
+    const auto& p = s.particles();
+    const double d = scene_.res.spacing, w = scene_.stillTank->width;
+    const auto layers = static_cast<std::size_t>(std::ceil(scene_.geometry.open.hi[kUp] / d));
+    profileSum_.resize(layers, 0.0);
+    profileCount_.resize(layers, 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec& x = p.pos[i];
+        if (p.kind[i] != Kind::Fluid || x[0] < 0.25 * w || x[0] > 0.75 * w || x[kUp] < 0) continue;
+        const auto k = static_cast<std::size_t>(x[kUp] / d);
+        if (k < layers) profileSum_[k] += p.pressure[i], profileCount_[k] += 1;
+    }
+}
+
 void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
     time_ = s.time();
     if (!samples(s.steps())) return;
@@ -103,6 +120,7 @@ void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
             probeSum_ += bottomProbe(s);
             loadSum_ += lastLoad_;
             levelSum_ += waterLevel(s, scene_.stillTank->width, scene_.res.spacing);
+            addProfile(s);
             ++samples_;
         }
     }
@@ -124,6 +142,7 @@ nlohmann::json Metrics::state() const {
     nlohmann::json j = {{"series", series_}, {"probe_sum", probeSum_}, {"load_sum", loadSum_}, {"last_load", lastLoad_},
                         {"level_sum", levelSum_}, {"samples", samples_}, {"end_time", endTime_}, {"time", time_}};
     if (jet_) j["drop_jet"] = jet_->state();
+    if (!profileSum_.empty()) j["profile"] = {{"sum", profileSum_}, {"count", profileCount_}};
     return j;
 }
 
@@ -136,6 +155,10 @@ void Metrics::restore(const nlohmann::json& j) {
     j.at("samples").get_to(samples_);
     j.at("time").get_to(time_);
     if (jet_) jet_->restore(j.at("drop_jet"));
+    if (j.contains("profile")) {
+        j.at("profile").at("sum").get_to(profileSum_);
+        j.at("profile").at("count").get_to(profileCount_);
+    }
     // The still tank averages over the last half of the run: a later end moves that window.
     if (scene_.stillTank && j.at("end_time").get<double>() != endTime_) {
         if (time_ >= 0.5 * endTime_)
@@ -144,6 +167,8 @@ void Metrics::restore(const nlohmann::json& j) {
                                         0.5 * endTime_, time_, 2 * time_));
         probeSum_ = loadSum_ = levelSum_ = 0;
         samples_ = 0;
+        profileSum_.clear();
+        profileCount_.clear();
     }
 }
 
@@ -155,6 +180,10 @@ void Metrics::finish(nlohmann::json& summary, std::vector<NamedArray>& arrays) c
         summary["bottom_pressure_probe"] = samples_ ? probeSum_ / samples_ : 0.0;
         summary["bottom_pressure_expected"] = rho * g * scene_.stillTank->depth;
         summary["water_depth"] = scene_.stillTank->depth;
+        nlohmann::json profile = nlohmann::json::array();
+        for (std::size_t k = 0; k < profileSum_.size(); ++k)
+            if (profileCount_[k] > 0) profile.push_back({(k + 0.5) * scene_.res.spacing, profileSum_[k] / profileCount_[k]});
+        summary["pressure_profile"] = profile;
         summary["water_level"] = samples_ ? levelSum_ / samples_ : 0.0;
     }
     if (scene_.column) {

@@ -48,12 +48,14 @@ private:
     double bottomProbe(const Solver& s) const;
     double bedLoad(const Solver& s) const;
     double front(const Solver& s) const;
+    void addProfile(const Solver& s);
 
     const Scene& scene_;
     double endTime_;
     static constexpr long kSampleEvery = 10;  // steps: the still tank changes slowly, and a sample costs a pass
     std::map<std::string, Series> series_;
     double probeSum_ = 0, loadSum_ = 0, lastLoad_ = 0, levelSum_ = 0;
+    std::vector<double> profileSum_, profileCount_;  // still tank: pressure per layer of height d
     long samples_ = 0;
     double time_ = 0;  // of the last step seen
     std::unique_ptr<DropJetDiagnostics> jet_;

@@ -63,6 +63,9 @@ def hydrostatic(out, s, h5):
     zz = np.linspace(0, depth, 50)
     ax.plot(rho_g * (depth - zz), zz, "k-", label=r"$\rho g (H - z)$")
     ax.plot([s["bottom_pressure"]], [0], "rs", label="bottom pressure (time-averaged, walls)")
+    if s.get("pressure_profile"):
+        prof = np.array(s["pressure_profile"])
+        ax.plot(prof[:, 1], prof[:, 0], "r.-", ms=3, lw=0.8, label="pressure_profile (layers of d, time mean)")
     ax.set_xlabel("pressure (Pa)")
     ax.set_ylabel("z (m)")
     ax.legend(fontsize=8)
@@ -115,6 +118,40 @@ def blocks(out, s, h5):
     plt.close(fig)
 
 
+def probes(out, s, h5):
+    """The probes' series; a dam break's P1 against Buchner (2002) in p / (rho g H)."""
+    if not s.get("probes"):
+        return
+    attrs = h5.attrs
+    scaled = "column.height" in attrs and any(p["name"] == "P1" for p in s["probes"])
+    if scaled:
+        H, rho, g = attrs["column.height"][0], attrs["fluid.density"][0], 9.81
+        tscale, pscale = np.sqrt(g / H), rho * g * H
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for p in s["probes"]:
+        if p["quantity"] != "pressure":
+            continue
+        ser = np.array(p["series"])
+        if scaled:
+            ax.plot(ser[:, 0] * tscale, ser[:, 1] / pscale, lw=0.8, label=f"{p['name']} (E-MPS)")
+        else:
+            ax.plot(ser[:, 0], ser[:, 1], lw=0.8, label=p["name"])
+    if scaled:
+        d = read_csv(os.path.join(DATA, "buchner2002_P1.csv"))
+        ax.plot(d["time"], d["P1"], "k.", ms=4, label="P1, Buchner (2002)")
+        ax.set_xlabel(r"$t\sqrt{g/H}$")
+        ax.set_ylabel(r"$p / \rho g H$")
+        ax.set_xlim(0, ser[-1, 0] * tscale)
+    else:
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("pressure (Pa)")
+    ax.legend(fontsize=8)
+    ax.set_title(f"{s['case']}: pressure probes")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "probes.png"), dpi=120)
+    plt.close(fig)
+
+
 def main(out):
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
@@ -138,6 +175,7 @@ def main(out):
 
             plot_drop_jet.plot(out, s, h5)
         blocks(out, s, h5)
+        probes(out, s, h5)
     print(f"plots written to {out}")
 
 

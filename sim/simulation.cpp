@@ -4,6 +4,7 @@
 
 #include "coupling/blocks.hpp"
 #include "diagnostics/blocks.hpp"
+#include "diagnostics/probes.hpp"
 #include "fluid/open_channel.hpp"
 
 namespace emps {
@@ -58,14 +59,17 @@ Simulation::Simulation(const Scene& scene, double endTime, std::optional<SimStat
     }
     solver_ = std::make_unique<Solver>(scene.fluid, std::move(initial), scene.domain);
     metrics_ = std::make_unique<Metrics>(scene, endTime);
+    if (!scene.probes.empty()) probes_ = std::make_unique<Probes>(scene.probes, scene.res, scene.fluid);
     if (!resumed) return;
-    if (static_cast<bool>(channel_) != resumed->channel.has_value() || static_cast<bool>(blocks_) != resumed->blocks.has_value())
-        throw std::invalid_argument("the saved state has other parts (open channel, blocks) than the scene");
+    if (static_cast<bool>(channel_) != resumed->channel.has_value() || static_cast<bool>(blocks_) != resumed->blocks.has_value() ||
+        static_cast<bool>(probes_) == resumed->probes.is_null())
+        throw std::invalid_argument("the saved state has other parts (open channel, blocks, probes) than the scene");
     solver_->setClock(resumed->time, resumed->steps, resumed->rebuilds, resumed->compactions);
     solver_->resumePairs(resumed->search);
     if (channel_) channel_->restore(*resumed->channel);
     if (blocks_) blocks_->restore(*resumed->blocks);
     metrics_->restore(resumed->metrics);
+    if (probes_) probes_->restore(resumed->probes);
 }
 
 Simulation::~Simulation() = default;
@@ -73,7 +77,7 @@ Simulation::~Simulation() = default;
 // The coupled order: the fluid step (with the boundary loads summed where
 // blocks or a sampling diagnostic need them), then the blocks move under
 // those loads, then the open channel adds, releases and removes particles,
-// then the diagnostics sample the step's end state.
+// then the diagnostics and the probes sample the step's end state.
 std::size_t Simulation::step() {
     solver_->setBoundaryForces(blocks_ || metrics_->samples(solver_->steps() + 1));
     solver_->step();
@@ -82,6 +86,7 @@ std::size_t Simulation::step() {
     if (blocks_) blocks_->afterStep(solver_->editParticles(), solver_->boundaryForce(), dt, solver_->time());
     if (channel_) channel_->afterStep(solver_->editParticles(), dt);
     metrics_->afterStep(*solver_, channel_.get());
+    if (probes_) probes_->sample(solver_->particles(), solver_->time(), solver_->steps());
     return advanced;
 }
 
@@ -101,6 +106,7 @@ SimState Simulation::state() const {
     if (channel_) s.channel = channel_->state();
     if (blocks_) s.blocks = blocks_->state();
     s.metrics = metrics_->state();
+    if (probes_) s.probes = probes_->state();
     return s;
 }
 
@@ -118,6 +124,7 @@ void Simulation::finish(nlohmann::json& j, std::map<std::string, Series>& series
     }
     metrics_->finish(j, arrays);
     if (blocks_) j["blocks"] = blockSummary(*scene_.rigid, *blocks_, arrays);
+    if (probes_) j["probes"] = probes_->summary();
     series = metrics_->series();
     if (blocks_) addBlockSeries(*blocks_, series);
 }

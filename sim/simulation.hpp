@@ -1,6 +1,6 @@
 #pragma once
 // One simulation of a scene: the solver and, where the scene has them, the
-// open channel, the blocks and the diagnostics, advanced together. step()
+// open channel, the blocks, the diagnostics and the probes, advanced together. step()
 // is the one place that states the coupled order; state() and the resuming
 // constructor are all a checkpoint needs.
 #include <map>
@@ -18,6 +18,7 @@ namespace emps {
 
 class BlockCoupling;
 class OpenChannel;
+class Probes;
 
 class Simulation {
 public:
@@ -39,6 +40,7 @@ public:
 
     const Solver& solver() const { return *solver_; }
     const Particles& particles() const { return solver_->particles(); }
+    const Probes* probes() const { return probes_.get(); }  // null without [[probes]]
     double time() const { return solver_->time(); }
     long steps() const { return solver_->steps(); }
 
@@ -51,6 +53,7 @@ private:
     std::unique_ptr<BlockCoupling> blocks_;
     std::unique_ptr<Solver> solver_;
     std::unique_ptr<Metrics> metrics_;
+    std::unique_ptr<Probes> probes_;
 };
 
 }  // namespace emps

@@ -10,6 +10,7 @@ nlohmann::json stateToJson(const SimState& s) {
         j["channel"] = {{"shift", c->shift}, {"crest", c->crest}, {"station_depth", c->stationDepth},
                         {"added", c->added}, {"removed", c->removed}};
     if (s.blocks) j["blocks"] = blocksToJson(*s.blocks);
+    if (!s.probes.is_null()) j["probes"] = s.probes;
     return j;
 }
 
@@ -22,6 +23,7 @@ void stateFromJson(const nlohmann::json& j, SimState& s) {
         s.channel = OpenChannel::State{c.at("shift"), c.at("crest"), c.at("station_depth"), c.at("added"), c.at("removed")};
     }
     if (j.contains("blocks")) s.blocks = blocksFromJson(j.at("blocks"));
+    if (j.contains("probes")) s.probes = j.at("probes");
 }
 
 }  // namespace emps

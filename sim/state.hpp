@@ -19,6 +19,7 @@ struct SimState {
     std::optional<OpenChannel::State> channel;    // inflow and outflow
     std::optional<BlockCoupling::State> blocks;   // Bullet bodies, loads and histories
     nlohmann::json metrics;                       // the diagnostics' running sums
+    nlohmann::json probes;                        // the probes' series (null without probes)
 };
 
 // All but the particles, the search and the clock, which a checkpoint

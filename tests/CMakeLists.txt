@@ -6,7 +6,7 @@ target_link_libraries(fluid_unit_tests PRIVATE emps_fluid GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS unit)
 
 add_executable(unit_tests unit/case_file_test.cpp unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp
-               unit/cli_test.cpp unit/simulation_test.cpp)
+               unit/cli_test.cpp unit/simulation_test.cpp unit/probes_test.cpp)
 target_link_libraries(unit_tests PRIVATE emps_run emps_rigid GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" EMPS_CLI="$<TARGET_FILE:emps_cli>")
 add_dependencies(unit_tests emps_cli)
@@ -21,7 +21,7 @@ function(emps_case_test name)
 endfunction()
 
 emps_case_test(validation_tests validation/hydrostatic_test.cpp validation/dam_break_test.cpp validation/blocks_test.cpp
-               validation/momentum_test.cpp)
+               validation/momentum_test.cpp validation/impact_test.cpp)
 gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation)
 # Criteria that the physics does not meet today (docs/validation.md). `./emps test`
 # leaves the labels known_discrepancy and long out unless asked: ./emps test -L known_discrepancy

@@ -1,4 +1,6 @@
 // Still tank against the analytic hydrostatic pressure rho g H.
+#include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include "support.hpp"
@@ -47,4 +49,39 @@ TEST(Hydrostatic, StaysStillAndInside) {
     for (const auto& [t, e] : ke)
         if (t > 1.5) late = std::max(late, e);
     EXPECT_LT(late, 1e-3 * potential);
+}
+
+// The load-accuracy criteria of the still tank (issue 16), which the paper's
+// scheme does not meet (docs/validation.md, "Pressure on walls"): the
+// time-averaged pressure profile of the fluid within 1% of rho g (H - z) in
+// RMS over 2d < z < H - 2d, no layer-to-layer oscillation above 1% of
+// rho g H, and the bed probe at mid-tank within 1% of rho g H. Measured with
+// the paper's scheme: RMS 3.1%, oscillation 10%, bed probe -17%.
+TEST(HydrostaticKnownDiscrepancy, PressureProfileAndBedProbeWithinOnePercent) {
+    const RunResult& r = tank();
+    ASSERT_EQ(r.status, "ok");
+    const double rhoG = r.summary["bottom_pressure_expected"].get<double>() / r.summary["water_depth"].get<double>();
+    const double H = r.summary["water_depth"], d = 0.005, scale = rhoG * H;
+    double sum2 = 0, worstJump = 0, lastErr = 0;
+    int n = 0;
+    for (const auto& row : r.summary["pressure_profile"]) {
+        const double z = row[0], err = row[1].get<double>() - rhoG * (H - z);
+        if (z <= 2 * d || z >= H - 2 * d) continue;
+        if (n > 0) worstJump = std::max(worstJump, std::abs(err - lastErr));
+        sum2 += err * err, lastErr = err, ++n;
+    }
+    ASSERT_GT(n, 40);
+    const double rms = std::sqrt(sum2 / n) / scale;
+    const auto& bed = r.summary["probes"].at(0);
+    ASSERT_EQ(bed["name"], "bed");
+    double probeSum = 0;
+    int samples = 0;
+    for (const auto& s : bed["series"])
+        if (s[0].get<double>() >= 1.5) probeSum += s[1].get<double>(), ++samples;
+    const double probe = probeSum / samples / scale;
+    std::printf("profile RMS %.4f, largest layer-to-layer jump %.4f (of rho g H), bed probe %.4f rho g H\n", rms,
+                worstJump / scale, probe);
+    EXPECT_LT(rms, 0.01);
+    EXPECT_LT(worstJump / scale, 0.01);
+    EXPECT_NEAR(probe, 1.0, 0.01);
 }
