@@ -42,6 +42,18 @@ void readCommon(const CaseReader& in, Scene& s) {
     f.gravity = in.vec("gravity");
     f.skin = in.nonNegative("numerics.neighbour_skin", f.skin);
     f.skipDryWalls = in.flag("numerics.skip_dry_walls", f.skipDryWalls);
+    auto& l = f.loads;
+    const std::string density = in.text("numerics.density", "summation");
+    if (density != "summation" && density != "continuity")
+        in.fail("numerics.density", fmt::format("must be \"summation\" (the paper's) or \"continuity\" (got \"{}\")", density));
+    l.continuity = density == "continuity";
+    if (!l.continuity && in.has("numerics.density_diffusion"))
+        in.fail("numerics.density_diffusion", "applies only with numerics.density = \"continuity\"");
+    l.diffusion = in.nonNegative("numerics.density_diffusion", l.diffusion);
+    const std::string walls = in.text("numerics.wall_pressure", "eos");
+    if (walls != "eos" && walls != "extrapolated")
+        in.fail("numerics.wall_pressure", fmt::format("must be \"eos\" (the paper's) or \"extrapolated\" (got \"{}\")", walls));
+    l.extrapolatedWalls = walls == "extrapolated";
     auto& a = f.aids;
     a.collision = in.flag("stability.collision", a.collision);
     a.collisionDistance = in.positive("stability.collision_distance", a.collisionDistance);
@@ -72,6 +84,11 @@ void checkLimits(const CaseReader& in, const Scene& s) {
     const double vis = f.viscosity * f.dt / (f.spacing * f.spacing);
     if (vis > kMaxViscousNumber)
         limit("time.dt", fmt::format("breaks the viscous limit: nu dt / d^2 = {:.3g} > {:.3g}", vis, kMaxViscousNumber));
+    // The density diffusion is explicit too: delta c r_e dt / d^2, like the viscous number.
+    const double diffusion = f.loads.continuity ? f.loads.diffusion * f.soundSpeed * s.res.re * f.dt / (f.spacing * f.spacing) : 0.0;
+    if (diffusion > kMaxViscousNumber)
+        limit("numerics.density_diffusion", fmt::format("breaks the diffusion limit: delta c r_e dt / d^2 = {:.3g} > {:.3g}",
+                                                        diffusion, kMaxViscousNumber));
     const double mach = s.velocityScale / f.soundSpeed;
     if (mach > kMaxMach)
         limit("fluid.sound_speed", fmt::format("gives a Mach number u_max / c = {:.3g} / {:.3g} = {:.2f} > {} "

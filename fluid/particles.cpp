@@ -30,7 +30,7 @@ void Particles::reserve(std::size_t n) {
 }
 
 void Particles::add(const Vec& p, const Vec& v, Kind k, std::int32_t bodyIndex) {
-    const auto values = std::make_tuple(p, v, 0.0, 0.0, k, nextId++, bodyIndex);
+    const auto values = std::make_tuple(p, v, 0.0, 0.0, k, nextId++, bodyIndex, 0.0);
     [&]<std::size_t... I>(std::index_sequence<I...>) {
         (std::get<I>(fields()).push_back(std::get<I>(values)), ...);
     }(std::make_index_sequence<kFields.size()>{});

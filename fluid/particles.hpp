@@ -21,7 +21,7 @@ constexpr bool isFluid(Kind k) { return k == Kind::Fluid; }
 constexpr bool isWater(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
 
 // The per-particle fields, by the names the output and checkpoint files give
-// them. inFrames: written to every output frame (body is only in checkpoints).
+// them. inFrames: written to every output frame (the others only to checkpoints).
 struct FieldInfo {
     const char* name;
     bool inFrames;
@@ -35,13 +35,14 @@ struct Particles {
     std::vector<Kind> kind;
     std::vector<std::int64_t> id;    // stable across reordering, inflow and outflow
     std::vector<std::int32_t> body;  // owning block for Kind::Block, else -1
+    std::vector<double> densityChange;  // rho - rho0, kg/m^3, carried by the continuity density model (else 0)
 
     // The one list of fields: every pass over all of them iterates it (forEachField).
-    static constexpr std::array<FieldInfo, 7> kFields = {{{"position", true}, {"velocity", true}, {"pressure", true},
+    static constexpr std::array<FieldInfo, 8> kFields = {{{"position", true}, {"velocity", true}, {"pressure", true},
                                                           {"number_density", true}, {"kind", true}, {"id", true},
-                                                          {"body", false}}};
-    auto fields() { return std::tie(pos, vel, pressure, numberDensity, kind, id, body); }
-    auto fields() const { return std::tie(pos, vel, pressure, numberDensity, kind, id, body); }
+                                                          {"body", false}, {"density_change", false}}};
+    auto fields() { return std::tie(pos, vel, pressure, numberDensity, kind, id, body, densityChange); }
+    auto fields() const { return std::tie(pos, vel, pressure, numberDensity, kind, id, body, densityChange); }
 
     std::size_t size() const { return pos.size(); }
     void reserve(std::size_t n);

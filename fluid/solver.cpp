@@ -233,12 +233,18 @@ Solver::Moves Solver::predictedMoves() const {
 
 // Step 2: number density and pressure at r* (paper eqs. 8-10), for the
 // particles that need them (the others keep 0).
+// With the load options (outside a parallel region only, step()), the
+// water's pressure then comes from its continuity density and the solids'
+// from the water next to them.
 void Solver::densityAndPressure() {
+    const bool continuity = prm_.loads.continuity;
     numberDensities(pl_, p_.pos.data(), re_, density_, gradFactor_, scalarSums_, [&](std::uint32_t i, double ni) {
         if (!needs_[i]) return;
         p_.numberDensity[i] = ni;
-        p_.pressure[i] = eosPressure(ni, ref_.n0, prm_.soundSpeed, prm_.density);
+        if (!(continuity && isWater(p_.kind[i]))) p_.pressure[i] = eosPressure(ni, ref_.n0, prm_.soundSpeed, prm_.density);
     });
+    if (continuity) continuityDensity();
+    if (prm_.loads.extrapolatedWalls) extrapolateWallPressure();
 }
 
 // Step 3: u^{n+1} = u* - dt/rho0 <grad P>_i,  r^{n+1} = r* + dt (u^{n+1} - u*).
@@ -289,18 +295,28 @@ void Solver::step() {
     if (!reusePairs()) buildLists();
     prepareSums();
     bool searchDue = false;
-#pragma omp parallel
-    {
+    if (prm_.loads.any()) {
+        // The load options add passes between steps 2 and 3: each step in a region of its own.
         viscosityAndPredict();
-#pragma omp barrier
-        const bool due = pastHalfSkin(predictedMoves().sinceSearch);  // the same in every thread
-        if (!due) {
+        searchDue = pastHalfSkin(predictedMoves().sinceSearch);
+        if (!searchDue) {
             densityAndPressure();
-#pragma omp barrier
             pressureGradientAndCorrect();
         }
+    } else {
+#pragma omp parallel
+        {
+            viscosityAndPredict();
+#pragma omp barrier
+            const bool due = pastHalfSkin(predictedMoves().sinceSearch);  // the same in every thread
+            if (!due) {
+                densityAndPressure();
+#pragma omp barrier
+                pressureGradientAndCorrect();
+            }
 #pragma omp master
-        searchDue = due;
+            searchDue = due;
+        }
     }
     lastMaxMove_ = predictedMoves().step;
     if (searchDue) {

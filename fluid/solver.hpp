@@ -33,6 +33,19 @@ struct StabilityAids {
     double surfaceThreshold = 0.97;     // n_i / n0 below this: surface, not shifted
 };
 
+// Options beyond the paper's scheme for the pressure on solids (docs/scheme.md).
+struct LoadOptions {
+    // Density from the particles' number density (the paper's eq. 10), or
+    // carried by each particle and advanced by the continuity equation (eq. 1)
+    // with a diffusive term of strength delta (delta-SPH kind).
+    bool continuity = false;
+    double diffusion = 0.1;  // delta
+    // Wall and block particles' pressure: their own equation of state (the
+    // paper), or extrapolated from the fluid next to them.
+    bool extrapolatedWalls = false;
+    bool any() const { return continuity || extrapolatedWalls; }
+};
+
 struct FluidParams {
     double spacing = 0.0;         // d, m
     double influenceRatio = 2.1;  // r_e / d
@@ -52,6 +65,7 @@ struct FluidParams {
     bool boundaryForces = false;  // sum fluid forces on non-fluid particles
     // Stability aids beyond the paper (docs/stability.md), off unless the case turns them on.
     StabilityAids aids;
+    LoadOptions loads;
 };
 
 // Why a run must stop, found by Solver::check().
@@ -128,6 +142,8 @@ private:
     static constexpr long kWallCheckEvery = 10;
     void collide();  // fluid/stability.cpp
     void shift();
+    void continuityDensity();  // fluid/loads.cpp
+    void extrapolateWallPressure();
 
     FluidParams prm_;
     Particles p_;
@@ -176,6 +192,9 @@ private:
     using ShiftSums = Eigen::Matrix<double, kDim + 2, 1>;
     std::vector<ShiftSums> shiftTotals_;
     PairSums<ShiftSums> shiftSums_;
+    using TwoSums = Eigen::Matrix<double, 2, 1>;
+    std::vector<TwoSums> loadTotals_;
+    PairSums<TwoSums> loadSums_;
 };
 
 }  // namespace emps

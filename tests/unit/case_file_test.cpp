@@ -110,3 +110,14 @@ TEST(CaseFile, DiagnosticsWindowsAreKeysWithChecks) {
         }
     }
 }
+
+TEST(CaseFile, LoadOptionsAreCheckedByKey) {
+    EXPECT_EQ(errorOf(kTank, {"numerics.density=\"continuity\"", "numerics.wall_pressure=\"extrapolated\""}), "");
+    EXPECT_NE(errorOf(kTank, {"numerics.density=\"summed\""}).find("numerics.density"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"numerics.density_diffusion=0.1"}).find("only with numerics.density"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"numerics.wall_pressure=\"fixed\""}).find("numerics.wall_pressure"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"numerics.density=\"continuity\"", "numerics.density_diffusion=5"}).find("diffusion limit"),
+              std::string::npos);
+    const Scene s = buildScene(parseCaseText(kTank));
+    EXPECT_FALSE(s.fluid.loads.any());  // the paper's scheme unless asked
+}
