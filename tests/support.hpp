@@ -4,6 +4,9 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -36,6 +39,26 @@ inline std::thread sigintAfterFirstCheckpoint(const std::string& dir) {
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
         std::raise(SIGINT);
     });
+}
+
+// The rows of a two-column CSV in tests/data (comment lines start with '#',
+// the header with a letter). A missing file throws: a comparison over no
+// data would pass.
+inline Series referenceData(const std::string& name) {
+    const std::string path = std::string(EMPS_SOURCE_DIR) + "/tests/data/" + name;
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("no reference data at " + path);
+    Series rows;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0]))) continue;
+        std::stringstream ss(line);
+        double a, b;
+        char comma;
+        ss >> a >> comma >> b;
+        rows.push_back({a, b});
+    }
+    return rows;
 }
 
 // Linear interpolation of a [t, value] series at time t.

@@ -1,38 +1,12 @@
 // Dam break (n^2 = 2) against Martin & Moyce (1952) and against itself at two resolutions.
 #include <cmath>
-#include <fstream>
-#include <stdexcept>
 #include <gtest/gtest.h>
-#include <sstream>
 
 #include "support.hpp"
 
 using namespace emps;
 
 namespace {
-struct Point {
-    double T, Z;
-};
-
-std::vector<Point> martinMoyce() {
-    // Digitised data shipped in tests/data (the file names its source).
-    const std::string path = std::string(EMPS_SOURCE_DIR) + "/tests/data/martin_moyce_1952_n2.csv";
-    std::ifstream in(path);
-    // Without the data the comparison below would pass over an empty list.
-    if (!in) throw std::runtime_error("no Martin & Moyce data at " + path);
-    std::vector<Point> pts;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
-        std::stringstream ss(line);
-        Point p;
-        char comma;
-        ss >> p.T >> comma >> p.Z;
-        pts.push_back(p);
-    }
-    return pts;
-}
-
 // The front Z = x/a at dimensionless time T = t sqrt(2 g / a).
 double frontAt(const RunResult& r, double T) {
     const double a = r.summary["column_width"];
@@ -65,8 +39,8 @@ TEST(DamBreak, FrontConvergesWithResolution) {
 // label known_discrepancy, outside the default run. It is kept to show the
 // gap, and to catch the day a change (e.g. a wall friction model) closes it.
 TEST(DamBreakKnownDiscrepancy, FrontWithinTenPercentOfMartinMoyce) {
-    for (const auto& p : martinMoyce()) {
-        if (p.T > 3.0) continue;
-        EXPECT_NEAR(frontAt(fine(), p.T), p.Z, 0.10 * p.Z) << "T = " << p.T;
+    for (const auto& [T, Z] : cases_test::referenceData("martin_moyce_1952_n2.csv")) {
+        if (T > 3.0) continue;
+        EXPECT_NEAR(frontAt(fine(), T), Z, 0.10 * Z) << "T = " << T;
     }
 }

@@ -6,36 +6,11 @@
 // both by far (docs/validation.md): its wall pressure is a noise of spikes.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <sstream>
 
 #include "support.hpp"
 
 using namespace emps;
-
-namespace {
-struct Sample {
-    double t, p;  // t sqrt(g/H), p / (rho g H)
-};
-
-std::vector<Sample> buchnerP1() {
-    const std::string path = std::string(EMPS_SOURCE_DIR) + "/tests/data/buchner2002_P1.csv";
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("no Buchner (2002) data at " + path);
-    std::vector<Sample> rows;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-')) continue;
-        std::stringstream ss(line);
-        Sample s;
-        char comma;
-        ss >> s.t >> comma >> s.p;
-        rows.push_back(s);
-    }
-    return rows;
-}
-}  // namespace
 
 TEST(DamBreakImpactKnownDiscrepancy, ProbeP1FollowsBuchner) {
     const RunResult r = cases_test::runCase("dam_break_impact.toml");
@@ -49,8 +24,8 @@ TEST(DamBreakImpactKnownDiscrepancy, ProbeP1FollowsBuchner) {
     ASSERT_FALSE(p1.empty());
     double err = 0, peak = 0;
     int n = 0;
-    for (const Sample& s : buchnerP1())
-        if (s.t >= 2.4 && s.t <= 5.2) err += std::abs(cases_test::interpolate(p1, s.t) - s.p), ++n;
+    for (const auto& [t, p] : cases_test::referenceData("buchner2002_P1.csv"))  // t sqrt(g/H), p / (rho g H)
+        if (t >= 2.4 && t <= 5.2) err += std::abs(cases_test::interpolate(p1, t) - p), ++n;
     for (const auto& [t, p] : p1)
         if (t >= 2.4 && t <= 3.2) peak = std::max(peak, p);
     ASSERT_GE(n, 30);  // the digitised series has 32 points in the window
