@@ -1,2 +1,2 @@
-add_library(emps_diagnostics metrics.cpp drop_jet.cpp blocks.cpp probes.cpp)
+add_library(emps_diagnostics metrics.cpp drop_jet.cpp eddies.cpp blocks.cpp probes.cpp)
 target_link_libraries(emps_diagnostics PUBLIC emps_cases emps_coupling nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "cases/case_file.hpp"
+#include "diagnostics/eddies.hpp"
 
 namespace emps {
 
@@ -13,61 +14,12 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Gamma-1 is the mean over the cells within this many cells of the centre.
 constexpr int kEddyRadius = 2;
-// Below this share of the neighbourhood in water, Gamma-1 is too one-sided to mark a centre.
-constexpr double kEddyWaterShare = 0.7;
 // The inflow discharge is read this many spacings past the buffer: farther
 // than r_e, so the section sees the free flow, not the imposed velocity.
 constexpr int kDischargeSectionGap = 6;
 // Consecutive steady block changes that make the flow steady.
 constexpr int kSteadyBlocks = 3;
 }  // namespace
-
-std::vector<Eddy> findEddies(const MeanGrid& g, int radius, double threshold) {
-    auto at = [&](const std::vector<double>& f, int i, int k) { return f[static_cast<std::size_t>(k * g.nx + i)]; };
-    auto valid = [&](int i, int k) { return i >= 0 && k >= 0 && i < g.nx && k < g.nz && !std::isnan(at(g.u, i, k)); };
-    std::vector<double> gamma(g.u.size(), 0.0);
-    const int need = static_cast<int>((2 * radius + 1) * (2 * radius + 1) * kEddyWaterShare);
-    for (int k = 0; k < g.nz; ++k)
-        for (int i = 0; i < g.nx; ++i) {
-            if (!valid(i, k)) continue;
-            double sum = 0;
-            int n = 0;
-            for (int dk = -radius; dk <= radius; ++dk)
-                for (int di = -radius; di <= radius; ++di) {
-                    if ((di == 0 && dk == 0) || !valid(i + di, k + dk)) continue;
-                    const double u = at(g.u, i + di, k + dk), w = at(g.w, i + di, k + dk);
-                    const double speed = std::hypot(u, w);
-                    if (speed <= 0) continue;
-                    sum += (di * w - dk * u) / (std::hypot(di, dk) * speed);
-                    ++n;
-                }
-            if (n >= need) gamma[static_cast<std::size_t>(k * g.nx + i)] = sum / n;
-        }
-    std::vector<Eddy> eddies;
-    for (int k = 0; k < g.nz; ++k)
-        for (int i = 0; i < g.nx; ++i) {
-            const double gi = std::abs(gamma[static_cast<std::size_t>(k * g.nx + i)]);
-            if (gi < threshold) continue;
-            bool peak = true;
-            for (int dk = -radius; dk <= radius && peak; ++dk)
-                for (int di = -radius; di <= radius && peak; ++di)
-                    if (valid(i + di, k + dk) && std::abs(gamma[static_cast<std::size_t>((k + dk) * g.nx + i + di)]) > gi) peak = false;
-            if (!peak) continue;
-            // Circulation = integral of the vorticity dw/dx - du/dz over the neighbourhood.
-            double circ = 0;
-            for (int dk = -radius; dk <= radius; ++dk)
-                for (int di = -radius; di <= radius; ++di) {
-                    const int a = i + di, b = k + dk;
-                    if (!valid(a - 1, b) || !valid(a + 1, b) || !valid(a, b - 1) || !valid(a, b + 1)) continue;
-                    const double om = (at(g.w, a + 1, b) - at(g.w, a - 1, b)) / (2 * g.cell) -
-                                      (at(g.u, a, b + 1) - at(g.u, a, b - 1)) / (2 * g.cell);
-                    circ += om * g.cell * g.cell;
-                }
-            eddies.push_back({g.x0 + (i + 0.5) * g.cell, g.z0 + (k + 0.5) * g.cell, circ});
-        }
-    std::sort(eddies.begin(), eddies.end(), [](const Eddy& a, const Eddy& b) { return std::abs(a.circulation) > std::abs(b.circulation); });
-    return eddies;
-}
 
 DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
     : scene_(scene), ch_(*scene.channel), spec_(*scene.jetDiagnostics), d_(scene.res.spacing), volume_(scene.res.volume),
@@ -293,6 +245,20 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     for (const auto& e : findEddies(g, kEddyRadius, spec_.eddyThreshold))
         if (e.x > spec_.regionX0 && e.x < spec_.regionX1) eddies.push_back({{"x", e.x}, {"z", e.z}, {"circulation", e.circulation}});
     j["vortices"] = eddies;
+    // The paper's two eddies by name, from the region centroids (eddies.hpp):
+    // the counter-clockwise roller downstream of the drop with the largest
+    // circulation, and the clockwise eddy in the corner below the step (within
+    // one step height of the drop and of the bed). null where there is none.
+    const std::vector<Eddy> regions = eddyRegions(g, kEddyRadius, spec_.eddyThreshold);
+    auto named = [&](const std::string& key, auto&& wanted) {
+        const auto e = std::find_if(regions.begin(), regions.end(), wanted);
+        const bool found = e != regions.end();
+        j[key + "_x"] = found ? nlohmann::json(e->x) : nlohmann::json(nullptr);
+        j[key + "_z"] = found ? nlohmann::json(e->z) : nlohmann::json(nullptr);
+        j[key + "_circulation"] = found ? nlohmann::json(e->circulation) : nlohmann::json(nullptr);
+    };
+    named("roller", [&](const Eddy& e) { return e.circulation > 0 && e.x > 0 && e.x < spec_.regionX1; });
+    named("corner_eddy", [&](const Eddy& e) { return e.circulation < 0 && e.x > 0 && e.x < hs && e.z < hs; });
     const auto nz = static_cast<std::size_t>(g.nz), nx = static_cast<std::size_t>(g.nx);
     arrays.push_back({"mean_flow/u", g.u, nz, nx});
     arrays.push_back({"mean_flow/w", g.w, nz, nx});

@@ -6,26 +6,11 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "diagnostics/eddies.hpp"
 #include "diagnostics/metrics.hpp"
 #include "fluid/open_channel.hpp"
 
 namespace emps {
-
-struct MeanGrid {
-    double x0 = 0, z0 = 0, cell = 0;
-    int nx = 0, nz = 0;
-    std::vector<double> u, w;  // nz x nx, row-major (z outer), NaN where no water
-};
-
-struct Eddy {
-    double x, z, circulation;  // m, m, m^2/s (positive counter-clockwise in the x-z plane)
-};
-
-// Eddy centres of a mean velocity field by the Gamma-1 criterion of Graftieaux,
-// Michard & Grosjean (2001): Gamma1(P) = mean over M near P of sin(angle(PM, U_M));
-// |Gamma1| near 1 marks a vortex centre. Circulation from the vorticity inside
-// the same neighbourhood (Stokes).
-std::vector<Eddy> findEddies(const MeanGrid& g, int radius, double threshold);
 
 class DropJetDiagnostics {
 public:

@@ -7,7 +7,8 @@ target_link_libraries(fluid_unit_tests PRIVATE emps_fluid GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS unit)
 
 add_executable(unit_tests unit/case_file_test.cpp unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp
-               unit/cli_test.cpp unit/simulation_test.cpp unit/probes_test.cpp)
+               unit/cli_test.cpp unit/simulation_test.cpp unit/probes_test.cpp
+               unit/eddies_test.cpp)
 target_link_libraries(unit_tests PRIVATE emps_run emps_rigid GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" EMPS_CLI="$<TARGET_FILE:emps_cli>")
 add_dependencies(unit_tests emps_cli)
