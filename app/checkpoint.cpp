@@ -11,11 +11,6 @@ namespace emps {
 
 std::string checkpointPath(const std::string& dir) { return dir + "/checkpoint.h5"; }
 
-namespace {
-// The keys of the CBOR header that are the simulation's, not the run's.
-constexpr const char* kSimKeys[] = {"rebuilds", "compactions", "metrics", "channel", "blocks", "probes", "steps", "next_id"};
-}  // namespace
-
 void writeCheckpoint(const std::string& dir, const Checkpoint& c) {
     std::filesystem::create_directories(dir);
     const std::string path = checkpointPath(dir), tmp = path + ".tmp";
@@ -57,8 +52,7 @@ Checkpoint readCheckpoint(const std::string& dir) {
         stateFromJson(head, s);
         s.steps = head.at("steps").get<long>();
         p.nextId = head.at("next_id").get<std::int64_t>();
-        for (const char* k : kSimKeys) head.erase(k);
-        c.run = std::move(head);
+        c.run = std::move(head);  // the run's keys, beside the simulation's that were read above
         std::vector<double> t(1);
         const hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
         h5::check(H5Aread(a, H5T_NATIVE_DOUBLE, t.data()), "time");

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "fluid/open_channel.hpp"
 
 namespace emps {
 
@@ -45,14 +48,11 @@ Vec probeVelocity(const Particles& p, const Vec& x, double re) {
 }
 
 double probeLevel(const Particles& p, double x, double d) {
-    long n = 0;
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.size(); ++i)
-        if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) {
-            ++n;
-            lowest = std::min(lowest, p.pos[i][kUp]);
-        }
-    return n ? lowest - 0.5 * d + n * d * d / (3 * d) : std::numeric_limits<double>::quiet_NaN();
+        if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) lowest = std::min(lowest, p.pos[i][kUp]);
+    // The column's volume over its width is the open channel's depth at x (same window).
+    return std::isfinite(lowest) ? lowest - 0.5 * d + depthAt(p, x, d) : std::numeric_limits<double>::quiet_NaN();
 }
 
 Probes::Probes(const std::vector<ProbeSpec>& specs, const Resolution& res, const FluidParams& fluid)

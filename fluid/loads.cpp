@@ -62,11 +62,10 @@ void Solver::extrapolateWallPressure() {
     const Vec* pos = p_.pos.data();
     const Kind* kind = p_.kind.data();
     const double* P = p_.pressure.data();
-    auto solid = [](Kind q) { return q == Kind::Wall || q == Kind::Block; };
     loadSums_.run(
         pl_, loadTotals_, TwoSums::Zero(),
         [=](std::uint32_t i, std::uint32_t j, std::uint32_t, TwoSums& ti, TwoSums& tj) {
-            const bool si = solid(kind[i]) && isWater(kind[j]), sj = solid(kind[j]) && isWater(kind[i]);
+            const bool si = isBoundary(kind[i]) && isWater(kind[j]), sj = isBoundary(kind[j]) && isWater(kind[i]);
             if (!(si || sj)) return;
             const Vec r = pos[i] - pos[j];
             const double w = k.w(r.squaredNorm());
@@ -74,7 +73,7 @@ void Solver::extrapolateWallPressure() {
             if (sj) tj += TwoSums(w * (P[i] - rho0 * g.dot(r)), w);
         },
         [&](std::uint32_t i, const TwoSums& t) {
-            if (solid(kind[i]) && needs_[i]) p_.pressure[i] = t[1] > 0 ? std::max(0.0, t[0] / t[1]) : 0.0;
+            if (isBoundary(kind[i]) && needs_[i]) p_.pressure[i] = t[1] > 0 ? std::max(0.0, t[0] / t[1]) : 0.0;
         });
 }
 

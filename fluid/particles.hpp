@@ -19,6 +19,8 @@ enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2, Block = 3, Infl
 constexpr bool isFluid(Kind k) { return k == Kind::Fluid; }
 // Water in the wide sense: particles that move through the fixed boundaries.
 constexpr bool isWater(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
+// The solid surfaces that carry a pressure: walls and blocks (dummies only fill the support).
+constexpr bool isBoundary(Kind k) { return k == Kind::Wall || k == Kind::Block; }
 
 // The per-particle fields, by the names the output and checkpoint files give
 // them. inFrames: written to every output frame (the others only to checkpoints).

@@ -56,7 +56,7 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             const Kind k = p_.kind[i];
-            const bool boundary = k == Kind::Wall || k == Kind::Block;
+            const bool boundary = isBoundary(k);
             bool need;
             if (givenNeeds) {
                 need = (*givenNeeds)[cells_.sorted[i]] != 0;
