@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <random>
 #include <spdlog/spdlog.h>
 #include <sstream>
 
@@ -174,6 +175,24 @@ void readProbes(const CaseReader& in, Scene& s) {
     }
 }
 
+// [perturbation]: an ensemble member (./emps ensemble) starts with every
+// fluid particle moved by a seeded random vector of length jitter * d, far
+// below the scheme's error, so members differ only as round-off would make
+// them. Only the generator's raw output is used (rejection sampling in the
+// unit ball): the distributions of <random> differ between libraries.
+void perturb(Particles& p, double length, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    auto unit = [&rng] { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; };
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!isFluid(p.kind[i])) continue;
+        Vec v;
+        do {
+            for (int a = 0; a < kDim; ++a) v[a] = unit();
+        } while (v.norm() > 1.0 || v.norm() < 1e-3);
+        p.pos[i] += length * v.normalized();
+    }
+}
+
 // The scene registry: the one place that knows the scene kinds by name.
 using SceneBuilder = void (*)(const CaseReader&, Scene&);
 const std::map<std::string, SceneBuilder>& sceneBuilders() {
@@ -196,6 +215,10 @@ Scene buildScene(const toml::table& root) {
     builder->second(in, s);
     readBlocks(in, s);
     readProbes(in, s);
+    const double jitter = in.nonNegative("perturbation.jitter", 0.0);
+    if (jitter > 0.01) in.fail("perturbation.jitter", fmt::format("must be at most 0.01 of the spacing (got {})", jitter));
+    const long seed = in.integer("perturbation.seed", 0);
+    if (seed < 0) in.fail("perturbation.seed", "must be >= 0");
     checkLimits(in, s);  // before the particles are made: a refused case costs nothing
     in.rejectUnknown();
     s.particles = buildParticles(s.geometry, s.fluid.spacing, s.res.re);
@@ -208,6 +231,7 @@ Scene buildScene(const toml::table& root) {
                     if (insideBlock(b, s.particles.pos[i])) inBlock[i] = 1;
         s.particles.removeFlagged(inBlock);
     }
+    if (jitter > 0) perturb(s.particles, jitter * s.fluid.spacing, static_cast<std::uint64_t>(seed));
     // An open channel fills itself through its inflow; every other scene needs water to start with.
     if (s.particles.count(Kind::Fluid) == 0 && !s.channel)
         throw CaseError("the geometry leaves no fluid: every water body lies inside a solid or outside the open space");

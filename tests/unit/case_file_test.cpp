@@ -121,3 +121,28 @@ TEST(CaseFile, LoadOptionsAreCheckedByKey) {
     const Scene s = buildScene(parseCaseText(kTank));
     EXPECT_FALSE(s.fluid.loads.any());  // the paper's scheme unless asked
 }
+
+// An ensemble member's perturbation moves every fluid particle by exactly
+// jitter * d, the same way for the same seed and another way for another.
+TEST(CaseFile, PerturbationMovesFluidByJitterAndSeed) {
+    const double d = 0.02, jitter = 1e-6;
+    auto scene = [&](int seed) {
+        toml::table t = parseCaseText(kTank);
+        applyOverride(t, "perturbation.jitter=1e-6");
+        applyOverride(t, "perturbation.seed=" + std::to_string(seed));
+        return buildScene(t);
+    };
+    const Scene plain = buildScene(parseCaseText(kTank)), one = scene(1), again = scene(1), two = scene(2);
+    ASSERT_EQ(plain.particles.size(), one.particles.size());
+    for (std::size_t i = 0; i < plain.particles.size(); ++i) {
+        const double moved = (one.particles.pos[i] - plain.particles.pos[i]).norm();
+        if (isFluid(plain.particles.kind[i])) EXPECT_NEAR(moved, jitter * d, 1e-15);
+        else EXPECT_EQ(moved, 0.0);
+        EXPECT_EQ(one.particles.pos[i], again.particles.pos[i]);
+    }
+    std::size_t f = 0;
+    while (!isFluid(plain.particles.kind[f])) ++f;
+    EXPECT_NE(one.particles.pos[f], two.particles.pos[f]);
+    EXPECT_NE(errorOf(kTank, {"perturbation.jitter=0.1"}).find("perturbation.jitter"), std::string::npos);
+    EXPECT_NE(errorOf(kTank, {"perturbation.seed=-1"}).find("perturbation.seed"), std::string::npos);
+}
