@@ -132,13 +132,13 @@ def plot(top, members, profiles, stats):
         x, z = profiles
         ax = axes[0][1]
         for (k, s), zk in zip(members, z):
-            line, = ax.plot(x, 100 * zk, lw=1, label=f"member {k}")
+            line, = ax.plot(100 * x, 100 * zk, lw=1, label=f"member {k}")
             for name, mark in (("roller", "o"), ("corner_eddy", "s")):
                 if is_number(s.get(f"{name}_x")):
                     ax.plot(100 * s[f"{name}_x"], 100 * s[f"{name}_z"], mark, color=line.get_color(), ms=6, mfc="none")
         ax.set_xlabel("x (cm)")
-        ax.set_ylabel("mean surface z (cm); o roller, \u25a1 corner eddy centre")
-        ax.set_title("mean surfaces and named eddy centres", fontsize=9)
+        ax.set_ylabel("z (cm)")
+        ax.set_title("mean surfaces; eddy centres: o roller, \u25a1 corner eddy", fontsize=9)
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -151,6 +151,10 @@ def table(top):
     stats = statistics(members)
     spread, profiles = surface_spread(members)
     result = dict(stats)
+    command = os.path.join(top, "command.json")
+    if os.path.exists(command):
+        with open(command) as f:
+            result["command"] = json.load(f)
     result["members"] = [{"member": k, "dir": f"member_{k}", "status": s.get("status")} for k, s in members]
     if spread is not None:
         result["surface_spread"] = {"reach": list(FLAT_REACH), "max_minus_min": spread}
@@ -189,6 +193,8 @@ def main():
         name = tomllib.load(f)["name"]
     top = args.out or os.path.join("out", f"ensemble_{name}")
     os.makedirs(top, exist_ok=True)
+    with open(os.path.join(top, "command.json"), "w") as f:
+        json.dump({"case": args.case, "members": args.members, "jitter": args.jitter, "options": options}, f)
     run_all(args.cli, args.case, top, args.members, args.jitter, options)
     table(top)
 

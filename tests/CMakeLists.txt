@@ -33,6 +33,12 @@ gtest_discover_tests(validation_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREF
 emps_case_test(regression_tests regression/regression_test.cpp regression/interrupt_test.cpp regression/restart_test.cpp)
 gtest_discover_tests(regression_tests PROPERTIES LABELS regression)
 
+# The paper's case as shipped, in the default suite (about 3 minutes).
+emps_case_test(paper_tests validation/drop_jet_paper_test.cpp)
+gtest_discover_tests(paper_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation TIMEOUT 1800)
+gtest_discover_tests(paper_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "known:"
+                     PROPERTIES LABELS known_discrepancy TIMEOUT 1800)
+
 emps_case_test(long_tests validation/drop_jet_long_test.cpp)
 gtest_discover_tests(long_tests PROPERTIES LABELS long TIMEOUT 3600)
 

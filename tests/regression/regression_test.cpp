@@ -74,25 +74,41 @@ TEST(Regression, DamBreakCoarse) {
     compareOrRegenerate(c, run(c));
 }
 
-// The drop jet at d = 10 mm for 6 s (diagnostics over the last 2 s): the
-// series against the reference, and the physics that must hold already.
-TEST(Regression, DropJetCoarse) {
-    const Regression c{"drop_jet_coarse", "drop_jet.toml",
-                       {"particles.spacing=0.01", "time.dt=2e-4", "diagnostics.average_window=2"}, 6.0};
-    const RunResult r = run(c);
-    compareOrRegenerate(c, r);
-    const double qIn = r.summary["discharge_in"], qOut = r.summary["discharge_out"];
-    const double q = r.summary["discharge_in_target"];
-    // Inflow: the buffer must deliver the q set in the case, within 2% (issue 3):
-    // columns enter exactly at v_in; what can go wrong is a gap or a burst behind the buffer.
+// The drop jet at d = 10 mm for 10 s (diagnostics over the last 6 s) against
+// a stored ensemble of the same case (tests/regression/reference/
+// drop_jet_coarse_ensemble.json, made by the command it records). The flow is
+// turbulent: a change of summation order alone moves its results as far as
+// another member's, so series compared at 1% failed on every such change.
+// Each result must lie within the members' mean +- 3 std (ddof 1), with a
+// floor of 1% of the mean where the members nearly agree (the imposed
+// inflow): a change of physics moves a result out, round-off does not
+// (docs/validation.md: 10 round-off variants pass, the inflow at +5% fails).
+// With a 2 s window the roller's region split in one variant of 14 and its
+// centre left the band: the window is 6 s.
+TEST(Regression, DropJetCoarseWithinReferenceEnsemble) {
+    const RunResult r = cases_test::runCase("drop_jet.toml", {"particles.spacing=0.01", "time.dt=2e-4",
+                                                              "diagnostics.average_window=6"}, 10.0);
+    ASSERT_EQ(r.status, "ok");
+    std::ifstream in(referencePath("drop_jet_coarse_ensemble"));
+    ASSERT_TRUE(in) << "no reference ensemble (README, Tests)";
+    const auto ref = nlohmann::json::parse(in);
+    for (const char* key : {"discharge_in", "discharge_out", "tailwater_depth", "step_face_force", "bottom_jet_velocity",
+                            "surface_roller_velocity", "roller_x", "roller_z", "roller_circulation", "corner_eddy_x",
+                            "corner_eddy_z", "corner_eddy_circulation"}) {
+        const auto& e = ref.at(key);
+        ASSERT_EQ(e.at("missing").get<int>(), 0) << key << ": the reference lacks members";
+        ASSERT_TRUE(r.summary.at(key).is_number()) << key << " is missing from the run";
+        const double mean = e.at("mean"), tol = std::max(3.0 * e.at("std").get<double>(), 0.01 * std::abs(mean));
+        EXPECT_NEAR(r.summary.at(key).get<double>(), mean, tol) << key << " left the reference ensemble";
+    }
+    // The paper's flow, already at this resolution: the inflow delivers its q
+    // within 2% (issue 3), the outflow matches it within 3% once the start-up
+    // wave has passed (4 s), and the jet runs along the bed: the mean
+    // streamwise velocity of the lowest 2 cm over x = 0.1-0.5 m is more than a
+    // quarter of v_in = 0.8 m/s (near zero or negative without a bottom jet).
+    const double qIn = r.summary["discharge_in"], qOut = r.summary["discharge_out"], q = r.summary["discharge_in_target"];
     EXPECT_NEAR(qIn / q, 1.0, 0.02);
-    // Mass balance: the pool was filled to its steady level at t = 0, so the
-    // outflow matches the inflow within 3% (issue 3) once the start-up wave has passed (4 s).
     EXPECT_NEAR(qOut / qIn, 1.0, 0.03);
-    // The jet runs along the bed: the mean streamwise velocity of the lowest
-    // 2 cm over x = 0.1-0.5 m carries a good part of v_in = 0.8 m/s. Without a
-    // bottom jet (a surface jet or a stalled pool) it is near zero or negative;
-    // 0.2 m/s is a quarter of v_in, well below the 0.4 m/s seen at this resolution.
     EXPECT_GT(r.summary["bottom_jet_velocity"].get<double>(), 0.2);
 }
 
