@@ -39,6 +39,8 @@ DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
     grid_.z0 = -ch_.bedDrop;
     grid_.nx = static_cast<int>(std::ceil((ch_.downstreamLength + ch_.upstreamLength) / grid_.cell));
     grid_.nz = static_cast<int>(std::ceil((ch_.wallHeight + ch_.bedDrop) / grid_.cell));
+    faceBins_ = std::max(1, static_cast<int>(std::lround(ch_.stepHeight / d_)));
+    faceSums_.assign(static_cast<std::size_t>(faceBins_), 0.0);
     const std::size_t cells = static_cast<std::size_t>(grid_.nx * grid_.nz);
     gu_.assign(cells, 0.0);
     gw_.assign(cells, 0.0);
@@ -65,6 +67,7 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     const double q = dischargeAt(p, oc.spec().inletX + (ch_.bufferLayers + kDischargeSectionGap) * d_, d_);
     const double tail = depthAt(p, ch_.tailwaterStation, d_);
     double face = 0;
+    std::vector<double> faceBin(static_cast<std::size_t>(faceBins_), 0.0);
     const auto& f = s.boundaryForce();
     const bool forces = f.size() == p.size();
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -84,6 +87,8 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
             }
         } else if (forces && x[0] < 0 && x[0] > -scene_.geometry.wallThickness && x[kUp] > 0 && x[kUp] < ch_.stepHeight) {
             face -= f[i][0];  // the pool pushes the step face upstream (-x): reported as a positive load
+            const int b = std::min(faceBins_ - 1, static_cast<int>(x[kUp] / ch_.stepHeight * faceBins_));
+            faceBin[static_cast<std::size_t>(b)] -= f[i][0];
         }
     }
     qInOut_ += q;
@@ -94,6 +99,7 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
         qInSum_ += q;
         tailSum_ += tail;
         faceSum_ += face;
+        for (int b = 0; b < faceBins_; ++b) faceSums_[static_cast<std::size_t>(b)] += faceBin[static_cast<std::size_t>(b)];
         ++windowSamples_;
     }
     for (int b = 0; b < nBins_; ++b) blockSum_[static_cast<std::size_t>(b)] += depth[static_cast<std::size_t>(b)];
@@ -143,7 +149,7 @@ void DropJetDiagnostics::fields(Self& s, F&& f) {
     f("window_samples", s.windowSamples_), f("block_sum", s.blockSum_), f("last_block", s.lastBlock_);
     f("block_samples", s.blockSamples_), f("block_start", s.blockStart_), f("steady_blocks", s.steadyBlocks_);
     f("steady_since", s.steadySince_), f("gu", s.gu_), f("gw", s.gw_), f("gn", s.gn_), f("q_in_sum", s.qInSum_);
-    f("tail_sum", s.tailSum_), f("face_sum", s.faceSum_), f("removed_at_start", s.removedAtStart_);
+    f("tail_sum", s.tailSum_), f("face_sum", s.faceSum_), f("face_sums", s.faceSums_), f("removed_at_start", s.removedAtStart_);
     f("removed_last", s.removedLast_), f("q_in_out", s.qInOut_), f("tail_out", s.tailOut_);
     f("out_samples", s.outSamples_), f("removed_at_output", s.removedAtOutput_), f("last_output_time", s.lastOutputTime_);
 }
@@ -170,6 +176,7 @@ void DropJetDiagnostics::restore(const nlohmann::json& j) {
     std::fill(gu_.begin(), gu_.end(), 0.0);
     std::fill(gw_.begin(), gw_.end(), 0.0);
     std::fill(gn_.begin(), gn_.end(), 0.0);
+    std::fill(faceSums_.begin(), faceSums_.end(), 0.0);
     qInSum_ = tailSum_ = faceSum_ = 0;
     windowSamples_ = 0;
     removedAtStart_ = -1;
@@ -207,6 +214,12 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     // For comparison: still water of the tailwater depth on the whole face.
     const double ht = tailSum_ / n, hs = ch_.stepHeight;
     j["step_face_force_hydrostatic"] = scene_.fluid.density * std::abs(scene_.fluid.gravity[kUp]) * (ht * hs - 0.5 * hs * hs);
+    // The same load as a pressure profile: the face's wall particles binned
+    // by height (one spacing), their mean load over the bin's height.
+    nlohmann::json faceProfile = nlohmann::json::array();
+    for (int b = 0; b < faceBins_; ++b)
+        faceProfile.push_back({(b + 0.5) * hs / faceBins_, faceSums_[static_cast<std::size_t>(b)] / n / (hs / faceBins_)});
+    j["step_face_pressure"] = faceProfile;
     j["steady"] = steadySince_ >= 0;
     j["steady_since"] = steadySince_ >= 0 ? nlohmann::json(steadySince_) : nlohmann::json(nullptr);
     j["outlet"] = ch_.outlet;

@@ -56,6 +56,8 @@ private:
     std::vector<double> gu_, gw_, gn_;
     // Discharges and forces.
     double qInSum_ = 0, tailSum_ = 0, faceSum_ = 0;
+    int faceBins_ = 1;
+    std::vector<double> faceSums_;  // the step face's load per height bin
     long removedAtStart_ = -1, removedLast_ = 0;
     double qInOut_ = 0, tailOut_ = 0;  // since the last output
     long outSamples_ = 0;
