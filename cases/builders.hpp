@@ -10,5 +10,7 @@ namespace emps {
 void buildHydrostatic(const CaseReader& in, Scene& s);  // tank.cpp
 void buildDamBreak(const CaseReader& in, Scene& s);     // tank.cpp
 void buildDropJet(const CaseReader& in, Scene& s);      // drop_jet.cpp
+// [[block_layers]]: the blocks an armour layer's few numbers describe (block_layers.cpp).
+std::vector<BlockSpec> readBlockLayers(const CaseReader& in, const Scene& s);
 
 }  // namespace emps

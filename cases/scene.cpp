@@ -113,6 +113,9 @@ void readBlocks(const CaseReader& in, Scene& s) {
         spec.friction = in.nonNegative(k + "friction");
         r.blocks.push_back(spec);
     }
+    for (const BlockSpec& b : readBlockLayers(in, s)) r.blocks.push_back(b);
+    // A generated block's fault is its layer's: the key names what to change.
+    auto keyOf = [n](std::size_t b) { return b < n ? fmt::format("blocks.{}.center", b) : std::string("block_layers"); };
     r.substeps = static_cast<int>(in.integer("rigid.substeps", r.substeps));
     if (r.substeps < 1) in.fail("rigid.substeps", "must be >= 1");
     r.solverIterations = static_cast<int>(in.integer("rigid.solver_iterations", r.solverIterations));
@@ -144,11 +147,11 @@ void readBlocks(const CaseReader& in, Scene& s) {
     for (std::size_t b = 0; b < r.blocks.size(); ++b) {
         const Box bb = bounds(r.blocks[b]);
         for (const auto& sh : s.geometry.solids)
-            if (overlap(bb, sh.box)) in.fail(fmt::format("blocks.{}.center", b), "the block overlaps the solid '" + sh.name + "'");
+            if (overlap(bb, sh.box)) in.fail(keyOf(b), fmt::format("block {} overlaps the solid '{}'", b, sh.name));
         if (!s.geometry.open.contains(bb.lo) || !s.geometry.open.contains(bb.hi))
-            in.fail(fmt::format("blocks.{}.center", b), "the block lies outside the open space");
+            in.fail(keyOf(b), fmt::format("block {} lies outside the open space", b));
         for (std::size_t o = 0; o < b; ++o)
-            if (overlap(bb, bounds(r.blocks[o]))) in.fail(fmt::format("blocks.{}.center", b), fmt::format("the block overlaps block {}", o));
+            if (overlap(bb, bounds(r.blocks[o]))) in.fail(keyOf(b), fmt::format("block {} overlaps block {}", b, o));
     }
     if (!r.blocks.empty()) s.rigid = std::move(r);
 }

@@ -30,6 +30,8 @@ nlohmann::json blockSummary(const Rigid& rigid, const BlockCoupling& bc, std::ve
                         {"max_rotation", maxRot},
                         {"first_motion_time", firstMotion},
                         {"dislodged", maxDisp > rigid.dislodgedFraction * size || maxRot > rigid.dislodgedAngle},
+                        {"size", {spec.size[0], spec.size[kUp]}},
+                        {"density", spec.density},
                         {"mass", spec.density * spec.size.prod()},
                         {"final_fluid_force", {last.force[0], last.force[kUp]}}});
         arrays.push_back({fmt::format("blocks/{}/series", b), std::move(rows), h.size(), kBlockSeriesColumns});

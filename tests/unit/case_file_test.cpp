@@ -146,3 +146,41 @@ TEST(CaseFile, PerturbationMovesFluidByJitterAndSeed) {
     EXPECT_NE(errorOf(kTank, {"perturbation.jitter=0.1"}).find("perturbation.jitter"), std::string::npos);
     EXPECT_NE(errorOf(kTank, {"perturbation.seed=-1"}).find("perturbation.seed"), std::string::npos);
 }
+
+// [[block_layers]]: the shipped armour layer holds at least 30 blocks of
+// whole-spacing sizes within its range, each resting on the bed or on the
+// row below, none overlapping, the same for a seed and not for another.
+TEST(CaseFile, BlockLayersRestWithoutOverlapAndFollowTheirSeed) {
+    const std::string path = std::string(EMPS_SOURCE_DIR) + "/cases/armour_layer.toml";
+    auto blocks = [&](const std::vector<std::string>& o) { return buildScene(loadCaseTable(path, o)).rigid->blocks; };
+    const auto a = blocks({}), again = blocks({}), other = blocks({"block_layers.0.seed=2"});
+    ASSERT_GE(a.size(), 30u);
+    const double d = 0.005;
+    bool differs = other.size() != a.size();
+    for (std::size_t b = 0; b < a.size(); ++b) {
+        const double w = a[b].size[0], h = a[b].size[kUp];
+        EXPECT_NEAR(std::remainder(w, d), 0.0, 1e-12);
+        EXPECT_GE(w, 0.015 - 1e-12);
+        EXPECT_LE(w, 0.030 + 1e-12);
+        EXPECT_DOUBLE_EQ(h, w);  // height_ratio 1
+        EXPECT_NEAR(a[b].center[kUp] - 0.5 * h, 0.0, 1e-12);  // on the flat bed
+        EXPECT_EQ(a[b].center, again[b].center);
+        if (b < other.size() && other[b].size != a[b].size) differs = true;
+        if (b > 0) {
+            EXPECT_GE(a[b].center[0] - 0.5 * w, a[b - 1].center[0] + 0.5 * a[b - 1].size[0] + 0.005 - 1e-12);
+        }
+    }
+    EXPECT_TRUE(differs);
+    // Two rows: the second rests on the first.
+    const auto two = blocks({"block_layers.0.rows=2", "block_layers.0.x_end=0.3"});
+    const auto top = std::max_element(two.begin(), two.end(), [](const auto& p, const auto& q) { return p.center[kUp] < q.center[kUp]; });
+    EXPECT_GT(top->center[kUp] - 0.5 * top->size[kUp], 0.01);
+    for (const std::string bad : {"block_layers.0.size_min=0.005", "block_layers.0.x_end=0.0", "block_layers.0.rows=3",
+                                  "block_layers.0.size_max=0.01"})
+        try {
+            blocks({bad});
+            ADD_FAILURE() << bad << " was accepted";
+        } catch (const CaseError& e) {
+            EXPECT_NE(std::string(e.what()).find("block_layers.0."), std::string::npos) << e.what();
+        }
+}

@@ -53,7 +53,8 @@ TEST(CaseFuzz, MutantsBuildOrAreRefusedCleanly) {
     long tried = 0, refused = 0;
     // Cheap cases get most of the inputs; the drop jet builds a bigger geometry.
     const std::pair<const char*, int> plan[] = {{"hydrostatic.toml", 1500}, {"dam_break.toml", 300}, {"floating_block.toml", 300},
-                                                {"drop_jet.toml", 150},    {"block_dislodgement.toml", 100}};
+                                                {"drop_jet.toml", 150},    {"block_dislodgement.toml", 100},
+                                                {"armour_layer.toml", 100}};
     for (const auto& [file, count] : plan) {
         const std::string text = slurp(std::string(EMPS_SOURCE_DIR) + "/cases/" + file);
         ASSERT_FALSE(text.empty()) << file;
