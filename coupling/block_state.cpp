@@ -16,7 +16,7 @@ nlohmann::json blocksToJson(const BlockCoupling::State& s) {
         nlohmann::json rows = nlohmann::json::array();
         for (const auto& r : h)
             rows.push_back({r.t, r.center[0], r.center[kUp], r.angle, r.velocity[0], r.velocity[kUp], r.angularVelocity,
-                            r.force[0], r.force[kUp], r.torque, r.contact});
+                            r.force[0], r.force[kUp], r.torque, r.contact, numberOrNull(r.approach), numberOrNull(r.top)});
         history.push_back(rows);
     }
     return {{"bodies", bodies}, {"force", force}, {"torque", s.torque}, {"history", history}};
@@ -30,9 +30,16 @@ BlockCoupling::State blocksFromJson(const nlohmann::json& j) {
     j.at("torque").get_to(s.torque);
     for (const auto& h : j.at("history")) {
         s.history.emplace_back();
-        for (const auto& r : h)
-            s.history.back().push_back({r[0], planar(r[1], r[2]), r[3].get<double>(), planar(r[4], r[5]), r[6].get<double>(),
-                                        planar(r[7], r[8]), r[9].get<double>(), r[10].get<bool>()});
+        for (const auto& r : h) {
+            BlockSample b{r[0], planar(r[1], r[2]), r[3].get<double>(), planar(r[4], r[5]), r[6].get<double>(),
+                          planar(r[7], r[8]), r[9].get<double>(), r[10].get<bool>()};
+            // NaN (no water) is written as null; checkpoints before the velocities have 11 columns.
+            if (r.size() > 12) {
+                if (r[11].is_number()) b.approach = r[11];
+                if (r[12].is_number()) b.top = r[12];
+            }
+            s.history.back().push_back(b);
+        }
     }
     return s;
 }

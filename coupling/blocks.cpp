@@ -118,7 +118,7 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
 // base as particles instead.
 void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State>& st) {
     const std::size_t nb = specs_.size();
-    const double window = kUpliftWindowWidth * d_, gap = upliftGap_;
+    const double window = kUpliftWindowWidth * d_, gap = re_;
     std::vector<double> bed(nb, -1e30), left(nb), right(nb), count(2 * nb, 0.0), sum(2 * nb, 0.0);
     std::vector<std::uint8_t> sealed(nb, 0);
     for (std::size_t b = 0; b < nb; ++b) {
@@ -166,11 +166,30 @@ void BlockCoupling::restore(const State& s) {
     history_ = s.history;
 }
 
-void BlockCoupling::record(double time) {
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
-        const rigid::State s = world_->state(bodies_[b]);
-        history_[b].push_back({time, fromRigid(s.center), s.angle, fromRigid(s.velocity), s.angularVelocity, force_[b],
-                               torque_[b], world_->inContact(bodies_[b])});
+void BlockCoupling::record(double time, const Particles& p) {
+    const std::size_t nb = bodies_.size();
+    std::vector<double> au(nb, 0), an(nb, 0), tu(nb, 0), tn(nb, 0);
+    std::vector<rigid::State> st;
+    for (int body : bodies_) st.push_back(world_->state(body));
+    const double reach = re_ > 0 ? re_ : 2 * d_;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!isWater(p.kind[i])) continue;
+        const Vec& x = p.pos[i];
+        for (std::size_t b = 0; b < nb; ++b) {
+            const Vec c = fromRigid(st[b].center);
+            const double w = specs_[b].size[0], h = specs_[b].size[kUp];
+            const double left = c[0] - 0.5 * w, base = c[kUp] - 0.5 * h, top = c[kUp] + 0.5 * h;
+            if (std::abs(x[0] - (left - w)) < d_ && x[kUp] > base && x[kUp] < top) au[b] += p.vel[i][0], an[b] += 1;
+            if (x[0] > left && x[0] < left + w && x[kUp] > top && x[kUp] < top + reach) tu[b] += p.vel[i][0], tn[b] += 1;
+        }
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+        const rigid::State& s = st[b];
+        BlockSample r{time, fromRigid(s.center), s.angle, fromRigid(s.velocity), s.angularVelocity, force_[b],
+                      torque_[b], world_->inContact(bodies_[b])};
+        if (an[b] > 0) r.approach = au[b] / an[b];
+        if (tn[b] > 0) r.top = tu[b] / tn[b];
+        history_[b].push_back(r);
     }
 }
 

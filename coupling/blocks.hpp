@@ -33,6 +33,11 @@ struct BlockSample {
     Vec force;      // fluid force, N/m
     double torque;  // fluid torque about the centre of mass, N m/m
     bool contact;
+    // The water's mean streamwise velocity (m/s) over the block's height in a
+    // column 2 d wide one block length upstream of its upstream face, and
+    // within r_e above its top over its width; NaN where no water is.
+    double approach = kNoWater, top = kNoWater;
+    static constexpr double kNoWater = std::numeric_limits<double>::quiet_NaN();
 };
 
 class BlockCoupling {
@@ -50,11 +55,12 @@ public:
     // release time).
     void afterStep(Particles& p, const std::vector<Vec>& boundaryForce, double dt,
                    double time = std::numeric_limits<double>::infinity());
-    void record(double time);  // appends a sample per block (at output times)
+    // Appends a sample per block (at output times), with the water's velocity next to it.
+    void record(double time, const Particles& p);
     // Permeable bed: a block resting on it feels the pore-water pressure under
     // its base (off: the bed is impermeable and no water reaches the base).
     // The depth beside the block is read r_e away from it (re: influence radius).
-    void setUplift(bool on, double fluidDensity, double re) { uplift_ = on, fluidDensity_ = fluidDensity, upliftGap_ = re; }
+    void setUplift(bool on, double fluidDensity, double re) { uplift_ = on, fluidDensity_ = fluidDensity, re_ = re; }
     // Blocks stay where they are (loads still summed and recorded) until the
     // fluid's clock passes t: the weakly compressible water starts from zero
     // pressure and needs ~0.2 s of acoustic settling, which is no load a real
@@ -94,7 +100,7 @@ private:
     std::vector<Box> fixed_;
     bool uplift_ = false;
     double release_ = 0;
-    double gravity_, fluidDensity_ = 1000, upliftGap_ = 0;
+    double gravity_, fluidDensity_ = 1000, re_ = 0;
 };
 
 }  // namespace emps

@@ -3,9 +3,53 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "coupling/block_state.hpp"
+
 namespace emps {
 
-nlohmann::json blockSummary(const Rigid& rigid, const BlockCoupling& bc, std::vector<NamedArray>& arrays) {
+namespace {
+// Mean and peak of the samples in the window; NaN samples (no water) left out.
+struct Stat {
+    double sum = 0, peak = -INFINITY;
+    long n = 0;
+    void add(double v) {
+        if (std::isnan(v)) return;
+        sum += v, peak = std::max(peak, v), ++n;
+    }
+    double mean() const { return n ? sum / n : NAN; }
+};
+
+// The engineer's numbers for one block, over its samples from t0 to t1: velocities, Isbash's coefficient, a mobility number, drag
+// and lift (the vertical fluid force beyond Archimedes' rho g V) and their
+// coefficients on the approach velocity.
+void addIndicators(nlohmann::json& j, const BlockSpec& spec, const std::vector<BlockSample>& h, double t0, double t1,
+                   double rho, double g) {
+    Stat approach, top, drag, lift;
+    const double buoyancy = rho * g * spec.size.prod();
+    for (const auto& s : h)
+        if (s.t >= t0 - 1e-9 && s.t <= t1 + 1e-9) {
+            approach.add(s.approach), top.add(s.top), drag.add(s.force[0]), lift.add(s.force[kUp] - buoyancy);
+        }
+    const double delta = spec.density / rho - 1.0, D = spec.size.minCoeff(), U = approach.mean();
+    const double q = 0.5 * rho * U * U;
+    j["indicator_window"] = {t0, t1};
+    j["relative_density"] = delta;
+    j["approach_velocity"] = numberOrNull(U);
+    j["top_velocity"] = numberOrNull(top.mean());
+    j["isbash_c"] = numberOrNull(delta > 0 ? U / std::sqrt(2 * g * delta * D) : NAN);
+    j["mobility"] = numberOrNull(delta > 0 ? top.mean() * top.mean() / (g * delta * D) : NAN);
+    j["mean_drag"] = numberOrNull(drag.mean());
+    j["peak_drag"] = numberOrNull(drag.n ? drag.peak : NAN);
+    j["mean_lift"] = numberOrNull(lift.mean());
+    j["peak_lift"] = numberOrNull(lift.n ? lift.peak : NAN);
+    j["drag_coefficient"] = numberOrNull(q > 0 ? drag.mean() / (q * spec.size[kUp]) : NAN);
+    j["lift_coefficient"] = numberOrNull(q > 0 ? lift.mean() / (q * spec.size[0]) : NAN);
+}
+}  // namespace
+
+nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, double windowStart, std::vector<NamedArray>& arrays) {
+    const Rigid& rigid = *scene.rigid;
+    const double rho = scene.fluid.density, g = scene.fluid.gravity.norm();
     nlohmann::json list = nlohmann::json::array();
     for (std::size_t b = 0; b < bc.count(); ++b) {
         const auto& h = bc.history()[b];
@@ -19,7 +63,8 @@ nlohmann::json blockSummary(const Rigid& rigid, const BlockCoupling& bc, std::ve
             maxRot = std::max(maxRot, rot);
             if (firstMotion.is_null() && disp > rigid.motionThreshold) firstMotion = s.t;
             rows.insert(rows.end(), {s.t, s.center[0], s.center[kUp], s.angle, s.velocity[0], s.velocity[kUp],
-                                     s.angularVelocity, s.force[0], s.force[kUp], s.torque, s.contact ? 1.0 : 0.0});
+                                     s.angularVelocity, s.force[0], s.force[kUp], s.torque, s.contact ? 1.0 : 0.0,
+                                     s.approach, s.top});
         }
         const auto& last = h.back();
         const double size = spec.size.minCoeff();
@@ -34,6 +79,10 @@ nlohmann::json blockSummary(const Rigid& rigid, const BlockCoupling& bc, std::ve
                         {"density", spec.density},
                         {"mass", spec.density * spec.size.prod()},
                         {"final_fluid_force", {last.force[0], last.force[kUp]}}});
+        // A block that stays: the averaging window. One that moves: from its
+        // release up to its first motion, the flow that moved it.
+        if (firstMotion.is_null()) addIndicators(list.back(), spec, h, std::max(windowStart, rigid.releaseTime), last.t, rho, g);
+        else addIndicators(list.back(), spec, h, rigid.releaseTime, firstMotion.get<double>(), rho, g);
         arrays.push_back({fmt::format("blocks/{}/series", b), std::move(rows), h.size(), kBlockSeriesColumns});
     }
     return list;

@@ -1,6 +1,7 @@
 #pragma once
 // The blocks' part of summary.json and run.h5: per block where it started
-// and ended, how far it went, when it first moved, whether it was dislodged.
+// and ended, how far it went, when it first moved, whether it was dislodged,
+// and the hydraulic indicators of the flow it stood in (README, "Output").
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,9 +13,13 @@
 namespace emps {
 
 // The columns of /blocks/N/series in run.h5, one row per output time.
-inline constexpr std::size_t kBlockSeriesColumns = 11;
+inline constexpr std::size_t kBlockSeriesColumns = 13;
 
-nlohmann::json blockSummary(const Rigid& rigid, const BlockCoupling& blocks, std::vector<NamedArray>& arrays);
+// windowStart: a block that never moves has its indicators averaged from
+// then on (and after the release); one that moves, from its release up to
+// its first motion.
+nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& blocks, double windowStart,
+                            std::vector<NamedArray>& arrays);
 // Series blockN_x, blockN_z, blockN_angle, blockN_fz at output times.
 void addBlockSeries(const BlockCoupling& blocks, std::map<std::string, Series>& series);
 

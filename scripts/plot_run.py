@@ -118,6 +118,34 @@ def blocks(out, s, h5):
     plt.close(fig)
 
 
+def blocks_overview(out, s):
+    """Every block at its initial x: how far it went, and the flow it stood in."""
+    bl = s.get("blocks", [])
+    if not bl:
+        return
+    x = np.array([b["initial"][0] for b in bl])
+    w = np.array([b.get("size", [0.01, 0.01])[0] for b in bl])
+    disp = np.array([1000 * b["max_displacement"] for b in bl])
+    color = ["tab:red" if b["dislodged"] else "tab:orange" if b["first_motion_time"] is not None else "tab:gray" for b in bl]
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    ax1.bar(100 * x, np.maximum(disp, 1e-3), width=100 * w, color=color, edgecolor="k", lw=0.4)
+    ax1.set_yscale("log")
+    ax1.set_ylabel("largest displacement (mm)")
+    ax1.set_title("Blocks: grey stayed, orange moved, red dislodged (bar width: block width)", fontsize=9)
+    for key, mark, label in (("approach_velocity", "o-", "approach velocity (m/s)"), ("top_velocity", "s--", "velocity above the top (m/s)")):
+        v = [b.get(key) for b in bl]
+        ax2.plot(100 * x, [np.nan if e is None else e for e in v], mark, ms=3, lw=0.8, label=label)
+    c = [b.get("isbash_c") for b in bl]
+    ax2.plot(100 * x, [np.nan if e is None else e for e in c], "k^", ms=4, label="Isbash C = U / sqrt(2 g Delta D)")
+    ax2.axhspan(0.86, 1.20, color="tab:green", alpha=0.15, label="Isbash's band 0.86-1.20")
+    ax2.set_xlabel("initial x of the block centre (cm)")
+    ax2.legend(fontsize=7)
+    ax2.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "blocks_overview.png"), dpi=120)
+    plt.close(fig)
+
+
 def probes(out, s, h5):
     """The probes' series; a dam break's P1 against Buchner (2002) in p / (rho g H)."""
     if not s.get("probes"):
@@ -175,6 +203,7 @@ def main(out):
 
             plot_drop_jet.plot(out, s, h5)
         blocks(out, s, h5)
+        blocks_overview(out, s)
         probes(out, s, h5)
     print(f"plots written to {out}")
 

@@ -92,7 +92,7 @@ std::size_t Simulation::step() {
 
 void Simulation::record() {
     metrics_->atOutput(*solver_);
-    if (blocks_) blocks_->record(solver_->time());
+    if (blocks_) blocks_->record(solver_->time(), solver_->particles());
 }
 
 SimState Simulation::state() const {
@@ -123,7 +123,10 @@ void Simulation::finish(nlohmann::json& j, std::map<std::string, Series>& series
         if (scene_.channel->outlet == "level") j["outlet_crest"] = channel_->crest();
     }
     metrics_->finish(j, arrays);
-    if (blocks_) j["blocks"] = blockSummary(*scene_.rigid, *blocks_, arrays);
+    // The blocks' indicators over the drop jet's averaging window, elsewhere over the last half.
+    const double t = solver_->time();
+    const double window = scene_.jetDiagnostics ? std::max(0.0, t - scene_.jetDiagnostics->averageWindow) : 0.5 * t;
+    if (blocks_) j["blocks"] = blockSummary(scene_, *blocks_, window, arrays);
     if (probes_) j["probes"] = probes_->summary();
     series = metrics_->series();
     if (blocks_) addBlockSeries(*blocks_, series);

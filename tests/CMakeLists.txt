@@ -47,3 +47,8 @@ gtest_discover_tests(long_tests PROPERTIES LABELS long TIMEOUT 3600)
 emps_case_test(stress_tests stress/stress_test.cpp)
 gtest_discover_tests(stress_tests TEST_FILTER "StressShort.*" PROPERTIES LABELS stress_short)
 gtest_discover_tests(stress_tests TEST_FILTER "Stress.*" PROPERTIES LABELS stress TIMEOUT 3600)
+
+# The scripts' own logic (Debian's python3, as ./emps uses): the critical finder's search.
+add_test(NAME Critical.SearchOnKnownOutcomes COMMAND /usr/bin/python3 -m unittest -v test_critical
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
+set_tests_properties(Critical.SearchOnKnownOutcomes PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)

@@ -29,7 +29,7 @@ TEST(Coupling, KnownLoadGivesForceTorqueAndRigidMotion) {
     const Vec F = bc.lastForce()[0];
     EXPECT_NEAR(F[0], 24 * fx0, 1e-12);
     EXPECT_NEAR(F[kUp], 24 * fz0, 1e-10);
-    bc.record(dt);
+    bc.record(dt, p);
     const auto& s = bc.history()[0].back();
     EXPECT_NEAR(s.torque, c * sumX2, 1e-12);
     // Newton for the rigid body (mass and inertia per metre of width).
@@ -74,7 +74,7 @@ TEST(Coupling, UpliftFromThePressureBesideARestingBlock) {
                     p.pressure.back() = rho * g * (depth - z);
                 }
         bc.afterStep(p, std::vector<Vec>(p.size(), Vec::Zero()), 1e-6);
-        bc.record(0);
+        bc.record(0, p);
         const double pl = rho * g * 0.1, pr = rho * g * 0.2;
         const Vec F = bc.lastForce()[0];
         if (lift == 0.0) {
@@ -85,4 +85,31 @@ TEST(Coupling, UpliftFromThePressureBesideARestingBlock) {
         }
         EXPECT_NEAR(F[0], 0.0, 1e-12);
     }
+}
+
+// The velocities recorded beside a block: the water's mean u over the
+// block's height one block length upstream, and within r_e above its top;
+// NaN where no water is.
+TEST(Coupling, RecordsApproachAndTopVelocities) {
+    const double d = 0.01, w = 0.04, h = 0.04;
+    BlockSpec spec{planar(0.5, 0.5 * h), planar(w, h), 0.0, 2300.0, 0.6};
+    BlockCoupling bc({spec}, {}, d, planar(0, -9.81), 1, 1e-3);
+    bc.setUplift(false, 1000.0, 2.1 * d);
+    Particles p;
+    bc.addParticles(p);
+    for (int i = 0; i < 100; ++i)
+        for (int k = 0; k < 10; ++k) {
+            const Vec x = planar((i + 0.5) * d, (k + 0.5) * d);
+            if (insideBlock(spec, x)) continue;
+            // u = 0.3 m/s below the block's top, 0.7 m/s above it.
+            p.add(x, planar(x[kUp] < h ? 0.3 : 0.7, 0.0), Kind::Fluid);
+        }
+    bc.record(0, p);
+    EXPECT_DOUBLE_EQ(bc.history()[0].back().approach, 0.3);
+    EXPECT_DOUBLE_EQ(bc.history()[0].back().top, 0.7);
+    Particles dry;
+    bc.addParticles(dry);
+    bc.record(1, dry);
+    EXPECT_TRUE(std::isnan(bc.history()[0].back().approach));
+    EXPECT_TRUE(std::isnan(bc.history()[0].back().top));
 }

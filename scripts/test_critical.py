@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+"""The critical finder's search on outcomes known in advance (ctest: Critical.*)."""
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import critical  # noqa: E402
+
+
+def batch(rule, calls=None):
+    def outcomes(values):
+        if calls is not None:
+            calls.append(len(values))
+        return [rule(v) for v in values]
+    return outcomes
+
+
+class Search(unittest.TestCase):
+    def test_brackets_a_monotone_threshold_within_the_tolerance(self):
+        for threshold in (0.73, 1.05, 1.9):
+            calls = []
+            points, bracket, monotone = critical.search(batch(lambda v: v >= threshold, calls), 0.5, 2.0, 0.05)
+            self.assertTrue(bracket[0] < threshold <= bracket[1])
+            self.assertLessEqual(bracket[1] - bracket[0], 0.05 * 0.5 * (bracket[0] + bracket[1]))
+            self.assertTrue(monotone)
+            self.assertTrue(all(n <= 2 for n in calls))  # two runs at a time
+            self.assertFalse(points[bracket[0]])
+            self.assertTrue(points[bracket[1]])
+
+    def test_a_decreasing_outcome_is_bracketed_too(self):
+        # Heavier blocks stay: moved below the threshold, not above.
+        _, bracket, monotone = critical.search(batch(lambda v: v < 1800.0), 1000.0, 3000.0, 0.02)
+        self.assertTrue(bracket[0] < 1800.0 <= bracket[1])
+        self.assertTrue(monotone)
+
+    def test_no_bracket_when_both_ends_agree(self):
+        points, bracket, _ = critical.search(batch(lambda v: True), 0.5, 2.0, 0.05)
+        self.assertIsNone(bracket)
+        self.assertEqual(sorted(points), [0.5, 2.0])
+
+    def test_a_non_monotone_outcome_is_reported(self):
+        # Moves in a window 0.9-1.2 and again from 1.6 on: the first round's
+        # runs at 1.0 and 1.5 see it. (A window between two runs is not seen:
+        # the search reports what its runs show.)
+        _, bracket, monotone = critical.search(batch(lambda v: 0.9 <= v < 1.2 or v >= 1.6), 0.5, 2.0, 0.05)
+        self.assertFalse(monotone)
+        self.assertIsNotNone(bracket)
+
+
+if __name__ == "__main__":
+    unittest.main()
