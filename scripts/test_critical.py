@@ -50,3 +50,32 @@ class Search(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+@unittest.skipUnless(os.environ.get("EMPS_CLI"), "needs EMPS_CLI, the solver's command line (ctest sets it)")
+class CoarseStudy(unittest.TestCase):
+    """The finder on real runs: block_dislodgement at d = 10 mm, the edge
+    block's density (all blocks alike) between 1100 and 3000 kg/m^3, 10 s
+    each (about 2 minutes on 2 cores)."""
+
+    def test_brackets_the_edge_blocks_critical_density(self):
+        import json
+        import shutil
+        import tempfile
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        top = tempfile.mkdtemp(prefix="emps_critical_")
+        try:
+            rc = critical.main([os.environ["EMPS_CLI"], os.path.join(root, "cases", "block_dislodgement.toml"),
+                                "--vary", "blocks.*.density", "--from", "1100", "--to", "3000", "--block", "4",
+                                "--out", top, "--", "--set", "particles.spacing=0.01", "--set", "time.dt=2e-4"])
+            self.assertEqual(rc, 0)
+            with open(os.path.join(top, "critical.json")) as f:
+                r = json.load(f)
+            lo, hi = r["bracket"]
+            self.assertLessEqual(hi - lo, 0.05 * r["critical_value"])
+            self.assertTrue(r["monotone"])
+            self.assertFalse(r["last_without_motion"] is None or r["first_with_motion"] is None)
+            # Light blocks go, heavy ones stay: the threshold's sense.
+            self.assertGreater(r["last_without_motion"]["value"], r["first_with_motion"]["value"])
+        finally:
+            shutil.rmtree(top, ignore_errors=True)

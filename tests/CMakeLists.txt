@@ -49,6 +49,11 @@ gtest_discover_tests(stress_tests TEST_FILTER "StressShort.*" PROPERTIES LABELS 
 gtest_discover_tests(stress_tests TEST_FILTER "Stress.*" PROPERTIES LABELS stress TIMEOUT 3600)
 
 # The scripts' own logic (Debian's python3, as ./emps uses): the critical finder's search.
-add_test(NAME Critical.SearchOnKnownOutcomes COMMAND /usr/bin/python3 -m unittest -v test_critical
+add_test(NAME Critical.SearchOnKnownOutcomes COMMAND /usr/bin/python3 -m unittest -v test_critical.Search
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
 set_tests_properties(Critical.SearchOnKnownOutcomes PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# The finder on coarse runs of block_dislodgement (about 2 minutes), in the default suite.
+add_test(NAME Critical.CoarseStudyBracketsTheThreshold COMMAND /usr/bin/python3 -m unittest -v test_critical.CoarseStudy
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
+set_tests_properties(Critical.CoarseStudyBracketsTheThreshold PROPERTIES LABELS validation TIMEOUT 1800
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;EMPS_CLI=$<TARGET_FILE:emps_cli>")
