@@ -3,6 +3,7 @@
 #include "app/h5.hpp"
 
 #include <filesystem>
+#include <numeric>
 #include <fmt/format.h>
 #include <fmt/os.h>
 #include <sstream>
@@ -96,6 +97,12 @@ void FrameWriter::write(const Particles& p, double time, long step) {
     forEachField(p, [&](FieldInfo info, const auto& field) {
         if (info.inFrames) h5::writeField(g, info.name, field);
     });
+    // The frame's cells for ParaView: one vertex per particle. Without this
+    // connectivity VTK's Xdmf3 reader makes points and no cells, which its
+    // default views do not draw.
+    std::vector<std::int32_t> index(n);
+    std::iota(index.begin(), index.end(), 0);
+    h5::writeField(g, "index", index);
     attrDoubles(g, "time", {time});
     attrDoubles(g, "step", {static_cast<double>(step)});
     H5Gclose(g);
@@ -142,7 +149,9 @@ void FrameWriter::writeXdmf() const {
             const auto n = log_.counts[f];
             const std::string g = fmt::format("run.h5:/frames/{:06d}", f);
             out.print("<Grid Name=\"frame{}\" GridType=\"Uniform\">\n<Time Value=\"{:.9g}\"/>\n", f, log_.times[f]);
-            out.print("<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n", n);
+            out.print("<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{0}\" NodesPerElement=\"1\">\n<DataItem "
+                      "Dimensions=\"{0}\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">{1}/index</DataItem>\n</Topology>\n",
+                      n, g);
             out.print("<Geometry GeometryType=\"{}\">\n<DataItem Dimensions=\"{} {}\" NumberType=\"Float\" Precision=\"8\" "
                       "Format=\"HDF\">{}/position</DataItem>\n</Geometry>\n",
                       kDim == 2 ? "XY" : "XYZ", n, kDim, g);

@@ -57,3 +57,12 @@ add_test(NAME Critical.CoarseStudyBracketsTheThreshold COMMAND /usr/bin/python3 
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
 set_tests_properties(Critical.CoarseStudyBracketsTheThreshold PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;EMPS_CLI=$<TARGET_FILE:emps_cli>")
+
+# The run's XDMF index opened in ParaView, as users open it (pvpython under a
+# virtual display; ./emps test installs paraview, python3-paraview and xvfb).
+find_program(PVPYTHON pvpython)
+find_program(XVFB_RUN xvfb-run)
+set(EMPS_PARAVIEW_RUN ${CMAKE_BINARY_DIR}/paraview_run)
+add_test(NAME ParaView.OpensRunXmf
+         COMMAND sh -c "rm -rf '${EMPS_PARAVIEW_RUN}' && '$<TARGET_FILE:emps_cli>' run '${CMAKE_SOURCE_DIR}/cases/dam_break.toml' --quiet --end-time 0.05 --out '${EMPS_PARAVIEW_RUN}' && ${XVFB_RUN} -a -s '-screen 0 1024x768x24' ${PVPYTHON} '${CMAKE_CURRENT_SOURCE_DIR}/paraview/open_run_xmf.py' '${EMPS_PARAVIEW_RUN}'")
+set_tests_properties(ParaView.OpensRunXmf PROPERTIES LABELS unit TIMEOUT 600)
