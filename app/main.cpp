@@ -2,13 +2,19 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "app/run.hpp"
+#include "app/version.hpp"
 #include "cases/case_file.hpp"
 
 int main(int argc, char** argv) {
+    // Messages and progress go to stderr: stdout carries only what a command
+    // prints as its result (check's parameters, --version).
+    spdlog::set_default_logger(spdlog::stderr_color_mt("emps"));
     CLI::App app{"E-MPS particle solver for river hydraulics"};
+    app.set_version_flag("--version", fmt::format("emps {} (commit {})", emps::version(), emps::commit()));
     app.require_subcommand(1);
 
     std::string casePath, outDir;
@@ -28,7 +34,13 @@ int main(int argc, char** argv) {
     check->add_option("case", casePath, "case file (TOML)")->required();
     check->add_option("--set", overrides, "override a case entry: dotted.key=value (repeatable)");
 
-    CLI11_PARSE(app, argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // Help and version exit 0; every usage error exits 2, as bad input does (README).
+        const int shown = app.exit(e);
+        return shown == 0 ? 0 : 2;
+    }
     try {
         emps::Scene scene = emps::buildScene(emps::loadCaseTable(casePath, overrides));
         if (check->parsed()) {

@@ -1,6 +1,7 @@
 #include "app/output.hpp"
 
 #include "app/h5.hpp"
+#include "app/version.hpp"
 
 #include <filesystem>
 #include <numeric>
@@ -54,6 +55,8 @@ FrameWriter::FrameWriter(const std::string& dir, const toml::table& resolvedCase
     std::ostringstream text;
     text << resolvedCase;
     attrString(file_, "case_toml", text.str());
+    attrString(file_, "emps_version", version());
+    attrString(file_, "emps_commit", commit());
     const hid_t g = H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     H5Gclose(g);
 }

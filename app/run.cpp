@@ -3,15 +3,18 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fmt/os.h>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include "app/checkpoint.hpp"
 #include "app/output.hpp"
+#include "app/version.hpp"
 #include "cases/case_file.hpp"
 #include "diagnostics/probes.hpp"
 #include "fluid/parallel.hpp"
@@ -80,14 +83,15 @@ nlohmann::json runKeys(const Scene& scene, const FrameWriter* writer) {
             {"frame_counts", writer ? writer->log().counts : std::vector<std::size_t>{}}};
 }
 
-// The progress line: simulated time, throughput and ETA, every 2 s of wall time.
+// The progress line: simulated time, throughput and ETA, every 2 s of wall
+// time on a terminal, every 60 s into a log (which a line every 2 s floods).
 class Progress {
 public:
     Progress(bool on, double endTime, long totalSteps) : on_(on), endTime_(endTime), totalSteps_(totalSteps) {}
     double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
     void report(const Simulation& sim, double particleSteps) {
         const auto now = Clock::now();
-        if (!on_ || now - last_ <= std::chrono::seconds(2)) return;
+        if (!on_ || now - last_ <= every_) return;
         last_ = now;
         const double wall = seconds(), rate = sim.steps() / wall;
         spdlog::info("t = {:.4f} / {:.4f} s | step {} | {:.3g} particle-steps/s | ETA {:.0f} s", sim.time(), endTime_,
@@ -100,6 +104,7 @@ private:
     double endTime_;
     long totalSteps_;
     Clock::time_point start_ = Clock::now(), last_ = start_;
+    std::chrono::seconds every_{isatty(fileno(stderr)) ? 2 : 60};
 };
 
 // probes.csv: one row per probe sample; value is the pressure (Pa), the
@@ -126,6 +131,8 @@ void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double
     auto& j = res.summary;
     j["case"] = scene.name;
     j["scene"] = scene.type;
+    j["emps_version"] = version();
+    j["emps_commit"] = commit();
     j["status"] = res.status;
     j["wall_seconds"] = wall;
     j["particle_steps_per_second"] = wall > 0 ? particleSteps / wall : 0.0;

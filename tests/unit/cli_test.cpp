@@ -76,3 +76,22 @@ TEST(CommandLine, EachClassOfBadInputIsRefusedWithItsMessage) {
     expectRefused(cli("run " + (kDir / "case.toml").string() + " --resume --out " + (kDir / "empty").string()),
                   "no checkpoint");
 }
+
+// Command-line conventions: --version names the build, usage errors exit 2
+// like bad input, and messages go to stderr (stdout carries only results).
+TEST(CommandLine, VersionUsageErrorsAndStreams) {
+    const Outcome v = cli("--version");
+    EXPECT_EQ(v.code, 0);
+    EXPECT_EQ(v.text.rfind("emps ", 0), 0u) << v.text;
+    EXPECT_NE(v.text.find("commit"), std::string::npos) << v.text;
+    EXPECT_EQ(cli("run --no-such-option x.toml").code, 2);
+    EXPECT_EQ(cli("").code, 2);
+    EXPECT_EQ(cli("--help").code, 0);
+    const std::string out = (kDir / "stdout.txt").string();
+    const int status = std::system((std::string(EMPS_CLI) + " check /nonexistent/case.toml > " + out + " 2>/dev/null").c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    std::ifstream in(out);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(text.str(), "") << "an error went to stdout";
+}

@@ -1,0 +1,8 @@
+#include "app/version.hpp"
+
+#include "emps_commit.hpp"
+
+namespace emps {
+const char* version() { return EMPS_VERSION; }
+const char* commit() { return EMPS_COMMIT; }
+}  // namespace emps
