@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
         spdlog::info("{}: {} particles ({} fluid), output in {}", scene.name, scene.particles.size(),
                      scene.particles.count(emps::Kind::Fluid), opt.outDir);
         const auto res = emps::runScene(scene, opt);
+        std::cout << opt.outDir << "\n";  // the run's result: where its output is (./emps plots it)
         spdlog::info("{}: {} steps in {:.1f} s, {:.3g} particle-steps/s, status: {}", scene.name,
                      res.summary["steps"].get<long>(), res.summary["wall_seconds"].get<double>(),
                      res.summary["particle_steps_per_second"].get<double>(), res.status);
