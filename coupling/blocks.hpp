@@ -59,7 +59,8 @@ public:
     void record(double time, const Particles& p);
     // Permeable bed: a block resting on it feels the pore-water pressure under
     // its base (off: the bed is impermeable and no water reaches the base).
-    // The depth beside the block is read r_e away from it (re: influence radius).
+    // The depth beside the block is read r_e away from it (re: influence
+    // radius, also the reach of the recorded velocity above a block's top).
     void setUplift(bool on, double fluidDensity, double re) { uplift_ = on, fluidDensity_ = fluidDensity, re_ = re; }
     // Blocks stay where they are (loads still summed and recorded) until the
     // fluid's clock passes t: the weakly compressible water starts from zero

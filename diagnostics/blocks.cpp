@@ -19,9 +19,10 @@ struct Stat {
     double mean() const { return n ? sum / n : NAN; }
 };
 
-// The engineer's numbers for one block, over its samples from t0 to t1: velocities, Isbash's coefficient, a mobility number, drag
-// and lift (the vertical fluid force beyond Archimedes' rho g V) and their
-// coefficients on the approach velocity.
+// The engineer's numbers for one block, over its samples from t0 to t1:
+// velocities, Isbash's coefficient, a mobility number, drag and lift (the
+// vertical fluid force beyond Archimedes' rho g V) and their coefficients
+// on the approach velocity.
 void addIndicators(nlohmann::json& j, const BlockSpec& spec, const std::vector<BlockSample>& h, double t0, double t1,
                    double rho, double g) {
     Stat approach, top, drag, lift;
