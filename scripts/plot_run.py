@@ -36,11 +36,20 @@ def last_frames(h5, fraction):
 
 
 def snapshot(ax, frame, title):
+    """Water coloured by pressure; walls, blocks and the inflow buffer in colours of their own."""
     pos, kind, p = frame["position"][:], frame["kind"][:], frame["pressure"][:]
-    solid = kind != FLUID
-    ax.scatter(pos[solid, 0], pos[solid, 1], s=1, c="0.6")
-    sc = ax.scatter(pos[~solid, 0], pos[~solid, 1], s=1, c=p[~solid], cmap="viridis")
-    plt.colorbar(sc, ax=ax, label="pressure (Pa)")
+    for k, colour, name in ((WALL, "0.45", "wall"), (DUMMY, "0.8", "dummy"), (BLOCK, "tab:brown", "block"),
+                            (INFLOW, "tab:cyan", "inflow buffer")):
+        m = kind == k
+        if m.any():
+            ax.scatter(pos[m, 0], pos[m, 1], s=1, c=colour, label=name)
+    water = kind == FLUID
+    # The colour range from the 1st to the 99th percentile: one spike of a
+    # weakly compressible impact would otherwise leave the field dark.
+    lo, hi = (np.percentile(p[water], [1, 99]) if water.any() else (0.0, 1.0))
+    sc = ax.scatter(pos[water, 0], pos[water, 1], s=1, c=p[water], cmap="viridis", vmin=lo, vmax=max(hi, lo + 1e-9))
+    plt.colorbar(sc, ax=ax, label="pressure (Pa), 1st-99th percentile", extend="both", shrink=0.6)
+    ax.legend(fontsize=7, markerscale=6, loc="upper right")
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
