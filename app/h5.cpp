@@ -59,4 +59,11 @@ void attrString(hid_t obj, const std::string& name, const std::string& value) {
     H5Tclose(type);
 }
 
+void attrOnDataset(hid_t loc, const char* dataset, const std::string& name, const std::string& value) {
+    const hid_t set = H5Dopen2(loc, dataset, H5P_DEFAULT);
+    if (set < 0) throw std::runtime_error(std::string("HDF5: cannot open ") + dataset);
+    attrString(set, name, value);
+    H5Dclose(set);
+}
+
 }  // namespace emps::h5

@@ -43,5 +43,7 @@ void readField(hid_t loc, const char* name, std::vector<T>& v) {
 }
 void attrDoubles(hid_t obj, const std::string& name, const std::vector<double>& v);
 void attrString(hid_t obj, const std::string& name, const std::string& value);
+// A string attribute on the dataset `dataset` below loc.
+void attrOnDataset(hid_t loc, const char* dataset, const std::string& name, const std::string& value);
 
 }  // namespace emps::h5

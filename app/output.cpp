@@ -98,7 +98,9 @@ void FrameWriter::write(const Particles& p, double time, long step) {
     if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
     const hsize_t n = p.size();
     forEachField(p, [&](FieldInfo info, const auto& field) {
-        if (info.inFrames) h5::writeField(g, info.name, field);
+        if (!info.inFrames) return;
+        h5::writeField(g, info.name, field);
+        if (*info.units) h5::attrOnDataset(g, info.name, "units", info.units);
     });
     // The frame's cells for ParaView: one vertex per particle. Without this
     // connectivity VTK's Xdmf3 reader makes points and no cells, which its
@@ -116,14 +118,16 @@ void FrameWriter::write(const Particles& p, double time, long step) {
     writeXdmf();
 }
 
-void FrameWriter::writeArray(const std::string& path, const std::vector<double>& data, std::size_t rows, std::size_t cols) {
+void FrameWriter::writeArray(const NamedArray& a) {
     const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
     H5Pset_create_intermediate_group(lcpl, 1);
-    const hsize_t dims[2] = {rows, cols};
-    const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
-    const hid_t set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
-    if (set < 0) throw std::runtime_error("HDF5: cannot create " + path);
-    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path.c_str());
+    const hsize_t dims[2] = {a.rows, a.cols};
+    const hid_t space = H5Screate_simple(a.cols > 1 ? 2 : 1, dims, nullptr);
+    const hid_t set = H5Dcreate2(file_, a.path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    if (set < 0) throw std::runtime_error("HDF5: cannot create " + a.path);
+    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), a.path.c_str());
+    if (!a.columns.empty()) attrString(set, "columns", a.columns);
+    if (!a.units.empty()) attrString(set, "units", a.units);
     H5Dclose(set);
     H5Sclose(space);
     H5Pclose(lcpl);

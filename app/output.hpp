@@ -5,6 +5,7 @@
 #include <vector>
 #include <toml++/toml.h>
 
+#include "diagnostics/metrics.hpp"
 #include "fluid/particles.hpp"
 
 namespace emps {
@@ -28,7 +29,8 @@ public:
 
     void write(const Particles& p, double time, long step);
     // A rows x cols array of doubles at path (groups created as needed).
-    void writeArray(const std::string& path, const std::vector<double>& data, std::size_t rows, std::size_t cols);
+    // A result array (the blocks' series, the mean flow), with its column names and units as attributes.
+    void writeArray(const NamedArray& a);
     int frames() const { return static_cast<int>(log_.times.size()); }
     const FrameLog& log() const { return log_; }
 

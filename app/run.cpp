@@ -140,7 +140,7 @@ void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double
     std::vector<NamedArray> arrays;
     sim.finish(j, res.series, arrays);
     if (writer)
-        for (const auto& a : arrays) writer->writeArray(a.path, a.data, a.rows, a.cols);
+        for (const auto& a : arrays) writer->writeArray(a);
     j["series"] = res.series;
     if (opt.outDir.empty()) return;
     std::filesystem::create_directories(opt.outDir);

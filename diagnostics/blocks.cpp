@@ -84,7 +84,9 @@ nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, double 
         // release up to its first motion, the flow that moved it.
         if (firstMotion.is_null()) addIndicators(list.back(), spec, h, std::max(windowStart, rigid.releaseTime), last.t, rho, g);
         else addIndicators(list.back(), spec, h, rigid.releaseTime, firstMotion.get<double>(), rho, g);
-        arrays.push_back({fmt::format("blocks/{}/series", b), std::move(rows), h.size(), kBlockSeriesColumns});
+        arrays.push_back({fmt::format("blocks/{}/series", b), std::move(rows), h.size(), kBlockSeriesColumns,
+                          "t,x,z,angle,u,w,angular_velocity,fx,fz,torque,contact,approach_velocity,top_velocity",
+                          "s,m,m,rad,m/s,m/s,rad/s,N/m,N/m,N m/m,1,m/s,m/s"});
     }
     return list;
 }

@@ -273,9 +273,9 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     named("roller", [&](const Eddy& e) { return e.circulation > 0 && e.x > 0 && e.x < spec_.regionX1; });
     named("corner_eddy", [&](const Eddy& e) { return e.circulation < 0 && e.x > 0 && e.x < hs && e.z < hs; });
     const auto nz = static_cast<std::size_t>(g.nz), nx = static_cast<std::size_t>(g.nx);
-    arrays.push_back({"mean_flow/u", g.u, nz, nx});
-    arrays.push_back({"mean_flow/w", g.w, nz, nx});
-    arrays.push_back({"mean_flow/origin_cell", {g.x0, g.z0, g.cell}, 3, 1});
+    arrays.push_back({"mean_flow/u", g.u, nz, nx, "", "m/s"});
+    arrays.push_back({"mean_flow/w", g.w, nz, nx, "", "m/s"});
+    arrays.push_back({"mean_flow/origin_cell", {g.x0, g.z0, g.cell}, 3, 1, "x0,z0,cell", "m,m,m"});
 }
 
 }  // namespace emps

@@ -21,6 +21,7 @@ struct NamedArray {
     std::string path;
     std::vector<double> data;
     std::size_t rows, cols;
+    std::string columns = {}, units = {};  // comma-separated, one per column (units: one for all when alone)
 };
 
 class DropJetDiagnostics;

@@ -27,6 +27,7 @@ constexpr bool isBoundary(Kind k) { return k == Kind::Wall || k == Kind::Block; 
 struct FieldInfo {
     const char* name;
     bool inFrames;
+    const char* units;  // SI; "1" dimensionless, "" a label or an index
 };
 
 struct Particles {
@@ -40,9 +41,14 @@ struct Particles {
     std::vector<double> densityChange;  // rho - rho0, kg/m^3, carried by the continuity density model (else 0)
 
     // The one list of fields: every pass over all of them iterates it (forEachField).
-    static constexpr std::array<FieldInfo, 8> kFields = {{{"position", true}, {"velocity", true}, {"pressure", true},
-                                                          {"number_density", true}, {"kind", true}, {"id", true},
-                                                          {"body", false}, {"density_change", false}}};
+    static constexpr std::array<FieldInfo, 8> kFields = {{{"position", true, "m"},
+                                                          {"velocity", true, "m/s"},
+                                                          {"pressure", true, "Pa"},
+                                                          {"number_density", true, "1"},
+                                                          {"kind", true, ""},
+                                                          {"id", true, ""},
+                                                          {"body", false, ""},
+                                                          {"density_change", false, "kg/m^3"}}};
     auto fields() { return std::tie(pos, vel, pressure, numberDensity, kind, id, body, densityChange); }
     auto fields() const { return std::tie(pos, vel, pressure, numberDensity, kind, id, body, densityChange); }
 
