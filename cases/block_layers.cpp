@@ -2,23 +2,15 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <random>
+
+#include "cases/random.hpp"
 
 namespace emps {
 
 namespace {
-// A uniform number in [0, 1) from the generator's raw output only: the
-// distributions of <random> differ between libraries, and a layer must be
-// the same for a seed everywhere.
-double unitDraw(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-// The highest support under x0..x1: the top of a solid (not one reaching the
-// top of the open space: a side or end wall) or of a block already placed.
+// The highest support under x0..x1: the bed there, or a block already placed.
 double supportUnder(const Scene& s, const std::vector<BlockSpec>& placed, double x0, double x1) {
-    double top = s.geometry.open.lo[kUp];
-    const double ceiling = s.geometry.open.hi[kUp] - 1e-9;
-    for (const auto& sh : s.geometry.solids)
-        if (sh.box.lo[0] < x1 && x0 < sh.box.hi[0] && sh.box.hi[kUp] < ceiling) top = std::max(top, sh.box.hi[kUp]);
+    double top = bedUnder(s.geometry, x0, x1);
     for (const auto& b : placed)
         if (b.center[0] - 0.5 * b.size[0] < x1 && x0 < b.center[0] + 0.5 * b.size[0])
             top = std::max(top, b.center[kUp] + 0.5 * b.size[kUp]);

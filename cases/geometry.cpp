@@ -1,5 +1,6 @@
 #include "cases/geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace emps {
@@ -46,6 +47,14 @@ Box extent(const Geometry& g) {
         e.hi = e.hi.cwiseMax(s.box.hi);
     }
     return e;
+}
+
+double bedUnder(const Geometry& g, double x0, double x1) {
+    double bed = g.open.lo[kUp];
+    const double ceiling = g.open.hi[kUp] - 1e-9;
+    for (const auto& s : g.solids)
+        if (s.box.lo[0] < x1 && x0 < s.box.hi[0] && s.box.hi[kUp] < ceiling) bed = std::max(bed, s.box.hi[kUp]);
+    return bed;
 }
 
 Particles buildParticles(const Geometry& g, double d, double re) {

@@ -37,5 +37,9 @@ Particles buildParticles(const Geometry& g, double spacing, double re);
 bool insideSolid(const Geometry& g, const Vec& p);
 // Bounding box of all particles a geometry can hold (solids and open space).
 Box extent(const Geometry& g);
+// The bed under x0..x1 (x0 = x1: under a point): the top of the highest
+// solid there that does not reach the top of the open space (a side or end
+// wall does), or the open space's bottom where there is none.
+double bedUnder(const Geometry& g, double x0, double x1);
 
 }  // namespace emps

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
-#include <random>
 #include <spdlog/spdlog.h>
 #include <sstream>
 
 #include "cases/builders.hpp"
+#include "cases/random.hpp"
 
 namespace emps {
 
@@ -181,11 +181,11 @@ void readProbes(const CaseReader& in, Scene& s) {
 // [perturbation]: an ensemble member (./emps ensemble) starts with every
 // fluid particle moved by a seeded random vector of length jitter * d, far
 // below the scheme's error, so members differ only as round-off would make
-// them. Only the generator's raw output is used (rejection sampling in the
-// unit ball): the distributions of <random> differ between libraries.
+// them. The direction by rejection sampling in the unit ball, from draws that
+// are the same on every machine (random.hpp).
 void perturb(Particles& p, double length, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
-    auto unit = [&rng] { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; };
+    auto unit = [&rng] { return 2.0 * unitDraw(rng) - 1.0; };
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!isFluid(p.kind[i])) continue;
         Vec v;

@@ -31,7 +31,10 @@ DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
     binX0_ = -ch_.upstreamLength;
     nBins_ = static_cast<int>(std::ceil((ch_.downstreamLength + ch_.upstreamLength) / binDx_));
     binBed_.resize(static_cast<std::size_t>(nBins_));
-    for (int b = 0; b < nBins_; ++b) binBed_[static_cast<std::size_t>(b)] = bedAt(binX0_ + (b + 0.5) * binDx_);
+    for (int b = 0; b < nBins_; ++b) {
+        const double x = binX0_ + (b + 0.5) * binDx_;
+        binBed_[static_cast<std::size_t>(b)] = bedUnder(scene.geometry, x, x);
+    }
     depthSum_.assign(static_cast<std::size_t>(nBins_), 0.0);
     blockSum_.assign(static_cast<std::size_t>(nBins_), 0.0);
     grid_.cell = spec_.gridCell;
@@ -45,14 +48,6 @@ DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
     gu_.assign(cells, 0.0);
     gw_.assign(cells, 0.0);
     gn_.assign(cells, 0.0);
-}
-
-// Bed elevation: the top of the highest solid shape under x that is not a wall.
-double DropJetDiagnostics::bedAt(double x) const {
-    double bed = -ch_.bedDrop;
-    for (const auto& s : scene_.geometry.solids)
-        if (s.box.lo[0] < x && x < s.box.hi[0] && s.box.hi[kUp] < ch_.wallHeight - 1e-9) bed = std::max(bed, s.box.hi[kUp]);
-    return bed;
 }
 
 void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {

@@ -30,7 +30,6 @@ private:
     // saving and restoring.
     template <class Self, class F>
     static void fields(Self& s, F&& f);
-    double bedAt(double x) const;
     void checkSteady(double t);
 
     const Scene& scene_;
