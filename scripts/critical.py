@@ -17,7 +17,6 @@ critical.png.
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tomllib
 from concurrent.futures import ThreadPoolExecutor
@@ -26,6 +25,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from runs import run_case  # noqa: E402
 from tabulate import tabulate  # noqa: E402
 
 INDICATORS = ("approach_velocity", "top_velocity", "isbash_c", "mobility", "mean_drag", "peak_drag", "mean_lift",
@@ -77,12 +77,7 @@ class Runner:
         path = os.path.join(out, "summary.json")
         done = os.path.exists(path) and json.load(open(path)).get("status") == "ok"
         if not done:
-            os.makedirs(out, exist_ok=True)
-            cmd = [self.cli, "run", self.case, "--set", f"{self.key}={label(v)}", "--out", out, "--quiet", *self.options]
-            if os.path.exists(os.path.join(out, "checkpoint.h5")):
-                cmd.append("--resume")
-            with open(os.path.join(out, "log.txt"), "a") as log:
-                subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, OMP_NUM_THREADS="1"))
+            run_case(self.cli, self.case, out, ["--set", f"{self.key}={label(v)}", *self.options])
         if not os.path.exists(path):
             sys.exit(f"critical: the run at {self.key} = {label(v)} wrote no summary (see {out}/log.txt)")
         with open(path) as f:

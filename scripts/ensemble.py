@@ -16,7 +16,6 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 import time
 import tomllib
@@ -27,6 +26,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from runs import run_case  # noqa: E402
 from tabulate import tabulate  # noqa: E402
 
 # The surface spread is judged where the paper calls the tailwater flat (issue 3).
@@ -38,17 +38,9 @@ def member_dir(top, k):
 
 
 def run_member(cli, case, top, k, jitter, options):
-    out = member_dir(top, k)
-    os.makedirs(out, exist_ok=True)
-    cmd = [cli, "run", case, "--out", out, "--quiet", *options]
-    if k > 0:
-        cmd += ["--set", f"perturbation.jitter={jitter}", "--set", f"perturbation.seed={k}"]
-    if os.path.exists(os.path.join(out, "checkpoint.h5")):
-        cmd.append("--resume")
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    extra = ["--set", f"perturbation.jitter={jitter}", "--set", f"perturbation.seed={k}"] if k > 0 else []
     start = time.monotonic()
-    with open(os.path.join(out, "log.txt"), "a") as log:
-        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
+    rc = run_case(cli, case, member_dir(top, k), [*options, *extra])
     return k, rc, time.monotonic() - start
 
 
