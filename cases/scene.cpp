@@ -55,6 +55,10 @@ void readCommon(const CaseReader& in, Scene& s) {
     if (walls != "eos" && walls != "extrapolated")
         in.fail("numerics.wall_pressure", fmt::format("must be \"eos\" (the paper's) or \"extrapolated\" (got \"{}\")", walls));
     l.extrapolatedWalls = walls == "extrapolated";
+    const std::string gradient = in.text("numerics.gradient", "paper");
+    if (gradient != "paper" && gradient != "renormalized")
+        in.fail("numerics.gradient", fmt::format("must be \"paper\" or \"renormalized\" (got \"{}\")", gradient));
+    l.renormalized = gradient == "renormalized";
     auto& a = f.aids;
     a.collision = in.flag("stability.collision", a.collision);
     a.collisionDistance = in.positive("stability.collision_distance", a.collisionDistance);

@@ -21,11 +21,12 @@ namespace emps {
 void Solver::continuityDensity() {
     const double dt = prm_.dt, rho0 = prm_.density, c2 = prm_.soundSpeed * prm_.soundSpeed;
     const double divScale = kDim / ref_.n0Grad;
+    const double* norm = prm_.loads.renormalized ? gradNorm_.data() : nullptr;
     const double diffScale = prm_.loads.diffusion * prm_.soundSpeed * re_ * 2.0 * kDim / (ref_.lambda0 * ref_.n0);
     const Vec g = prm_.gravity;
     const PairKernel k(re_);
     const Vec* pos = p_.pos.data();
-    const Vec* u = p_.vel.data();
+    const Vec* u = startVel_.data();
     const Kind* kind = p_.kind.data();
     double* dr = p_.densityChange.data();
     const double* gf = gradFactor_.data();
@@ -45,7 +46,8 @@ void Solver::continuityDensity() {
         },
         [&](std::uint32_t i, const TwoSums& t) {
             if (!isWater(kind[i])) return;
-            dr[i] += dt * (-(rho0 + dr[i]) * divScale * t[0] + diffScale * t[1]);
+            const double div = (norm ? kDim / norm[i] : divScale) * t[0];
+            dr[i] += dt * (-(rho0 + dr[i]) * div + diffScale * t[1]);
             p_.pressure[i] = std::max(0.0, c2 * dr[i]);
         });
 }
@@ -79,3 +81,28 @@ void Solver::extrapolateWallPressure() {
 
 }  // namespace emps
 
+
+namespace emps {
+
+// N_i = sum_j w_grad(r_ij) over all partners within r_e, at r* (from the
+// factors of the number-density pass), at least n0_grad: a particle with
+// fewer partners than the lattice's (at a free surface, in a splash) keeps
+// the paper's factor, which its deficient sum would inflate. Measured
+// (docs/validation.md): without the floor a splash particle was thrown out
+// of the impact tank; with the floor only below n_i = 0.97 n0 as well.
+void Solver::gradientNorms() {
+    const Vec* pos = p_.pos.data();
+    const double* gf = gradFactor_.data();
+    scalarSums_.run(
+        pl_, gradNorm_, 0.0,
+        [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, double& ni, double& nj) {
+            const double w = gf[s] * (pos[j] - pos[i]).squaredNorm();
+            ni += w;
+            nj += w;
+        },
+        [&](std::uint32_t, double& n) {
+            n = std::max(n, ref_.n0Grad);
+        });
+}
+
+}  // namespace emps

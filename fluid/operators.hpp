@@ -52,6 +52,24 @@ void pressureGradients(const PairList& pl, const Vec* pos, const double* __restr
     }, finish);
 }
 
+// The same with the pair coefficient D / N instead of D / n0_grad: N the
+// mean of the pair's norms where both are active, else the active one's
+// (LoadOptions::renormalized). Still antisymmetric: a solid takes the exact
+// reaction of its pairs.
+template <class G = NoFinish>
+void renormalizedPressureGradients(const PairList& pl, const Vec* pos, const double* __restrict P,
+                                   const double* __restrict gradFactor, const std::uint8_t* __restrict active,
+                                   const double* __restrict norm, std::vector<Vec>& grad, PairSums<Vec>& sums,
+                                   G finish = {}) {
+    sums.run(pl, grad, Vec::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, Vec& gi, Vec& gj) {
+        if (!(active[i] | active[j])) return;
+        const double n = active[i] & active[j] ? 0.5 * (norm[i] + norm[j]) : active[i] ? norm[i] : norm[j];
+        const Vec t = (kDim / n * (P[j] + P[i]) * gradFactor[s]) * (pos[j] - pos[i]);
+        gi += t;
+        gj -= t;
+    }, finish);
+}
+
 // <lap u>_i = 2 dim / (lambda0 n0) sum_j (u_j - u_i) w(|r_j - r_i|), over the
 // pairs with at least one active particle.
 template <class G = NoFinish>

@@ -36,6 +36,12 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
         for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = force_[cells_.sorted[k]];
         force_.swap(forceOrder_);
     }
+    if (startVel_.size() == n) {  // likewise the step's starting velocities
+        forceOrder_.resize(n);
+#pragma omp parallel for schedule(static)
+        for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = startVel_[cells_.sorted[k]];
+        startVel_.swap(forceOrder_);
+    }
     // Wall and block particles with no moving fluid in their cell or the
     // adjacent ones are out of reach of every fluid particle this step: they
     // get no pairs.
@@ -243,6 +249,7 @@ void Solver::densityAndPressure() {
         p_.numberDensity[i] = ni;
         if (!(continuity && isWater(p_.kind[i]))) p_.pressure[i] = eosPressure(ni, ref_.n0, prm_.soundSpeed, prm_.density);
     });
+    if (prm_.loads.renormalized) gradientNorms();
     if (continuity) continuityDensity();
     if (prm_.loads.extrapolatedWalls) extrapolateWallPressure();
 }
@@ -255,21 +262,26 @@ void Solver::densityAndPressure() {
 // for the next step's reusePairs.
 void Solver::pressureGradientAndCorrect() {
     const double dt = prm_.dt, rho0 = prm_.density, vol = res_.volume;
-    pressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(), ref_, pairSum_,
-                      gradSums_, [&](std::uint32_t i, const Vec& grad, int thread) {
-                          if (fluid_[i]) {
-                              const Vec du = -dt / rho0 * grad;
-                              p_.vel[i] += du;
-                              p_.pos[i] += dt * du;
-                          } else if (prm_.boundaryForces) {
-                              force_[i] -= vol * grad;
-                          }
-                          // Stored only when larger: a store every row would chain each row's
-                          // load to the last one's store.
-                          const double d2 = (p_.pos[i] - built_.pos[i]).squaredNorm();
-                          double& m = endMax_[static_cast<std::size_t>(thread)].shift2;
-                          if (d2 > m) m = d2;
-                      });
+    auto correct = [&](std::uint32_t i, const Vec& grad, int thread) {
+        if (fluid_[i]) {
+            const Vec du = -dt / rho0 * grad;
+            p_.vel[i] += du;
+            p_.pos[i] += dt * du;
+        } else if (prm_.boundaryForces) {
+            force_[i] -= vol * grad;
+        }
+        // Stored only when larger: a store every row would chain each row's
+        // load to the last one's store.
+        const double d2 = (p_.pos[i] - built_.pos[i]).squaredNorm();
+        double& m = endMax_[static_cast<std::size_t>(thread)].shift2;
+        if (d2 > m) m = d2;
+    };
+    if (prm_.loads.renormalized)
+        renormalizedPressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(),
+                                      gradNorm_.data(), pairSum_, gradSums_, correct);
+    else
+        pressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(), ref_, pairSum_,
+                          gradSums_, correct);
 }
 
 // What the sums and the finishes of one step share, set before their
@@ -292,7 +304,9 @@ void Solver::prepareSums() {
 // the search and steps 2-3 run in regions of their own.
 void Solver::step() {
     force_.clear();  // refilled below when asked, so a search after the prediction reorders only this step's viscous part
+    startVel_.clear();
     if (!reusePairs()) buildLists();
+    if (prm_.loads.continuity) startVel_ = p_.vel;
     prepareSums();
     bool searchDue = false;
     if (prm_.loads.any()) {

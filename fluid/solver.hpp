@@ -43,7 +43,13 @@ struct LoadOptions {
     // Wall and block particles' pressure: their own equation of state (the
     // paper), or extrapolated from the fluid next to them.
     bool extrapolatedWalls = false;
-    bool any() const { return continuity || extrapolatedWalls; }
+    // The gradient's (and the continuity divergence's) normalization: the
+    // paper's fixed D / n0_grad, or D / N_i with N_i = sum_j w_grad(r_ij) of the
+    // particle's own neighbourhood (a pair of water particles takes
+    // 2D / (N_i + N_j), a water-solid pair the water's), so that a
+    // compressed lattice does not make the gradient too large.
+    bool renormalized = false;
+    bool any() const { return continuity || extrapolatedWalls || renormalized; }
 };
 
 struct FluidParams {
@@ -144,6 +150,7 @@ private:
     void shift();
     void continuityDensity();  // fluid/loads.cpp
     void extrapolateWallPressure();
+    void gradientNorms();
 
     FluidParams prm_;
     Particles p_;
@@ -172,6 +179,7 @@ private:
     std::vector<std::uint8_t> wet_, wetSpare_;  // per cell: moving fluid in it or around it
     std::vector<double> density_;
     std::vector<double> gradFactor_;
+    std::vector<double> gradNorm_;  // N_i, with loads.renormalized
     struct alignas(64) MoveMax {  // one per thread, a cache line each
         double speed2 = 0.0, shift2 = 0.0;
     };
@@ -186,6 +194,7 @@ private:
     std::vector<Vec> delta_;    // stability aids' velocity or position changes
     std::vector<Vec> force_;
     std::vector<Vec> forceOrder_;
+    std::vector<Vec> startVel_;  // u^n, for the continuity density
     PairSums<double> scalarSums_;
     PairSums<Vec> vecSums_;
     PairSums<Vec> gradSums_;  // the gradient's, prepared with the viscous sum's before their shared region

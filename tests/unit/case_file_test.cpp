@@ -116,6 +116,8 @@ TEST(CaseFile, LoadOptionsAreCheckedByKey) {
     EXPECT_NE(errorOf(kTank, {"numerics.density=\"summed\""}).find("numerics.density"), std::string::npos);
     EXPECT_NE(errorOf(kTank, {"numerics.density_diffusion=0.1"}).find("only with numerics.density"), std::string::npos);
     EXPECT_NE(errorOf(kTank, {"numerics.wall_pressure=\"fixed\""}).find("numerics.wall_pressure"), std::string::npos);
+    EXPECT_EQ(errorOf(kTank, {"numerics.gradient=\"renormalized\""}), "");
+    EXPECT_NE(errorOf(kTank, {"numerics.gradient=\"corrected\""}).find("numerics.gradient"), std::string::npos);
     EXPECT_NE(errorOf(kTank, {"numerics.density=\"continuity\"", "numerics.density_diffusion=5"}).find("diffusion limit"),
               std::string::npos);
     const Scene s = buildScene(parseCaseText(kTank));

@@ -81,6 +81,38 @@ TEST(Operators, GradientOfLinearPressureIsExact) {
     EXPECT_NEAR((g - a).norm() / a.norm(), 0.0, 1e-9);
 }
 
+// A lattice compressed to 0.98 d, with the reference values of d: the
+// paper's fixed factor D / n0_grad makes the gradient of a linear field too
+// large by the ratio of the compressed lattice's sum of w_grad to n0_grad
+// (7% here), the renormalized factor D / N_i gives it exactly (each N_i
+// summed here from the weight formula; only round-off remains).
+TEST(Operators, RenormalizedGradientIsExactOnACompressedLattice) {
+    const double d = 0.01, re = 2.1 * d;
+    Lattice L = makeLattice(0.98 * d, re, 4);
+    const Reference ref = referenceValues(d, re);
+    Vec a;
+    a[0] = 1234.0;
+    a[kUp] = -9810.0;
+    std::vector<double> P(L.pos.size()), norm(L.pos.size(), 0.0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        P[i] = 5000.0 + a.dot(L.pos[i]);
+        for (const Vec& q : L.pos)
+            if (q != L.pos[i]) norm[i] += weightGrad((q - L.pos[i]).norm(), re);
+    }
+    std::vector<double> n, factor;
+    PairSums<double> ns;
+    numberDensities(L.pl, L.pos.data(), re, n, factor, ns);
+    std::vector<Vec> paper, renormalized;
+    PairSums<Vec> gs;
+    pressureGradients(L.pl, L.pos.data(), P.data(), factor.data(), L.all.data(), ref, paper, gs);
+    renormalizedPressureGradients(L.pl, L.pos.data(), P.data(), factor.data(), L.all.data(), norm.data(),
+                                  renormalized, gs);
+    const double ratio = norm[L.centre] / ref.n0Grad;
+    EXPECT_GT(ratio, 1.05);
+    EXPECT_NEAR((paper[L.centre] - ratio * a).norm() / a.norm(), 0.0, 1e-9);
+    EXPECT_NEAR((renormalized[L.centre] - a).norm() / a.norm(), 0.0, 1e-9);
+}
+
 TEST(Operators, LaplacianOfQuadraticVelocityIsExact) {
     const double d = 0.01, re = 2.1 * d;
     Lattice L = makeLattice(d, re, 4);
