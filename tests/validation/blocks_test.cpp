@@ -1,5 +1,8 @@
-// Rigid blocks in still water (issue 4): Archimedes for a floating block, at two densities.
+// Rigid blocks in still water (issues 4 and 16): Archimedes for floating and resting blocks.
+#include <cstdio>
 #include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
 #include "support.hpp"
 
@@ -19,15 +22,18 @@ double draft(const RunResult& r) {
 }
 }  // namespace
 
-// Tolerance 5% of the expected draft (issue 4): 1.25 mm at rho = 500, a
-// quarter of a particle; the level is taken at the tank's outer fifths,
-// averaged, and the block's bob is averaged over 1.5 s (~8 periods).
+// Issue 16: within 3% of the expected draft at 300, 500 and 800 kg/m^3 (at
+// 300, 0.45 mm, a tenth of a particle), the level taken at the tank's outer
+// fifths, averaged, and the block's bob averaged over 1.5 s (~8 periods).
+// The shipped case runs the load options; the paper's scheme gives
+// -6.7%, -4.4% and 0.0% (docs/validation.md). Measured: -2.2%, -2.4%, -0.3%.
 TEST(FloatingBlock, DraftIsDensityRatioTimesHeight) {
-    for (double rho : {500.0, 750.0}) {
+    for (double rho : {300.0, 500.0, 800.0}) {
         const RunResult r = cases_test::runCase("floating_block.toml", {"blocks.0.density=" + std::to_string(rho)});
         ASSERT_EQ(r.status, "ok");
         const double expected = rho / 1000.0 * 0.05;
-        EXPECT_NEAR(draft(r), expected, 0.05 * expected) << "block density " << rho;
+        std::printf("block density %.0f: draft %.5f m, expected %.5f m\n", rho, draft(r), expected);
+        EXPECT_NEAR(draft(r), expected, 0.03 * expected) << "block density " << rho;
     }
 }
 
@@ -60,20 +66,42 @@ double meanVerticalForce(const RunResult& r) {
 }
 }  // namespace
 
+namespace {
+// The same case in four summation orders: the neighbour skin decides which
+// pairs the list holds and in what order each particle's terms are summed.
+std::vector<double> verticalForceInFourOrders() {
+    std::vector<double> f;
+    for (const char* skin : {"0.1", "0.2", "0.25", "0.3"}) {
+        const RunResult r = skin == std::string("0.2") ? resting()
+                                                       : cases_test::runCase("resting_block.toml",
+                                                                             {std::string("numerics.neighbour_skin=") + skin});
+        EXPECT_EQ(r.status, "ok");
+        f.push_back(meanVerticalForce(r));
+    }
+    return f;
+}
+const std::vector<double>& fourOrders() {
+    static const std::vector<double> f = verticalForceInFourOrders();
+    return f;
+}
+const double kBuoyancy = 1000 * 9.81 * 0.08 * 0.04;
+}  // namespace
+
 // On the shipped case's permeable bed (rigid.uplift: pore pressure under the
 // base from the water depth beside the block) the vertical fluid force is the
-// buoyancy rho g V (issue 4), within 5%, averaged over 1.5-3 s.
-// Known discrepancy: the result depends on round-off. The net is a small
-// difference of large forces (31 of 157 N/m), so 5% of it is 1% of the
-// uplift, and the uplift reads the fluid pressure in the lowest two particle
-// layers beside the block, where the layered lattice oscillation settles
-// into one of two states during the start-up. Which one, round-off decides:
-// the same case with summation orders changed gives plateaus of 31.7-31.9 N/m
-// (+0.9..+1.5%) or 27.0-27.3 N/m (-13..-14%) from 0.5 s on; resumed from one
-// checkpoint, both codes agree to five digits (docs/validation.md).
-TEST(RestingBlockKnownDiscrepancy, VerticalFluidForceIsBuoyancyOnAPermeableBed) {
-    const double buoyancy = 1000 * 9.81 * 0.08 * 0.04;
-    EXPECT_NEAR(meanVerticalForce(resting()), buoyancy, 0.05 * buoyancy);
+// buoyancy rho g V (issue 4), within 5%, averaged over 1.5-3 s, in each of
+// four summation orders. The net is a small difference of large forces
+// (31 of 157 N/m on the base), so 5% of it is 1% of the uplift. With the
+// paper's scheme the result depended on the order (+1.5% or -14%: the
+// layered lattice next to the bed settled into one of two states); with the
+// load options the shipped case runs, +2.3..+2.7% (docs/validation.md).
+TEST(RestingBlock, VerticalFluidForceIsBuoyancyOnAPermeableBedInEveryOrder) {
+    for (double f : fourOrders()) EXPECT_NEAR(f, kBuoyancy, 0.05 * kBuoyancy);
+}
+
+// Issue 16's criterion, 2% in each order: not met (+2.3..+2.7%).
+TEST(RestingBlockKnownDiscrepancy, VerticalFluidForceWithinTwoPercentOfBuoyancyInEveryOrder) {
+    for (double f : fourOrders()) EXPECT_NEAR(f, kBuoyancy, 0.02 * kBuoyancy);
 }
 
 // On an impermeable bed no water reaches the base: the fluid pushes the block
