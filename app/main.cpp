@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     std::string casePath, outDir;
     std::vector<std::string> overrides;
     std::optional<double> endTime;
-    bool resume = false, quiet = false;
+    bool resume = false, quiet = false, foregroundOutput = false;
 
     auto* run = app.add_subcommand("run", "run a case");
     run->add_option("case", casePath, "case file (TOML)")->required();
@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
     run->add_option("--end-time", endTime, "simulated time to stop at, s (overrides time.end)");
     run->add_flag("--resume", resume, "continue from the latest checkpoint in --out");
     run->add_flag("--quiet", quiet, "no progress line");
+    run->add_flag("--foreground-output", foregroundOutput,
+                  "write frames and checkpoints on the stepping thread (to measure what that costs)");
 
     auto* check = app.add_subcommand("check", "validate a case and print resolved and derived values");
     check->add_option("case", casePath, "case file (TOML)")->required();
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
         opt.endTime = endTime;
         opt.progress = !quiet;
         opt.resume = resume;
+        opt.backgroundOutput = !foregroundOutput;
         spdlog::info("{}: {} particles ({} fluid), output in {}", scene.name, scene.particles.size(),
                      scene.particles.count(emps::Kind::Fluid), opt.outDir);
         const auto res = emps::runScene(scene, opt);

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "app/checkpoint.hpp"
+#include "app/io_queue.hpp"
 #include "app/output.hpp"
 #include "app/version.hpp"
 #include "cases/case_file.hpp"
@@ -126,8 +127,22 @@ void writeProbesCsv(const std::string& path, const Probes& probes) {
 }
 
 // summary.json: the run's own keys, then the simulation's results.
-void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double wall, double particleSteps,
-               FrameWriter* writer, const RunOptions& opt) {
+// Where the wall time of a run went (s): the steps (with their checks), the
+// frames and the records of the diagnostics, the checkpoints.
+struct WallTimes {
+    double step = 0, output = 0, checkpoint = 0;
+};
+
+// Adds the wall time of f() to `to`.
+template <class F>
+void timed(double& to, F&& f) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    to += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double wall, const WallTimes& times,
+               double particleSteps, FrameWriter* writer, const RunOptions& opt) {
     auto& j = res.summary;
     j["case"] = scene.name;
     j["scene"] = scene.type;
@@ -136,6 +151,9 @@ void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double
     j["status"] = res.status;
     j["wall_seconds"] = wall;
     j["particle_steps_per_second"] = wall > 0 ? particleSteps / wall : 0.0;
+    j["step_seconds"] = times.step;
+    j["output_seconds"] = times.output;
+    j["checkpoint_seconds"] = times.checkpoint;
     j["threads"] = threadCount();
     std::vector<NamedArray> arrays;
     sim.finish(j, res.series, arrays);
@@ -155,12 +173,25 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     Simulation sim(scene, endTime, resumed ? std::optional<SimState>(std::move(resumed->sim)) : std::nullopt);
     std::unique_ptr<FrameWriter> writer = openFrames(scene, opt, resumed ? &resumed->run : nullptr);
     if (resumed) spdlog::info("resumed from {} at t = {:.6g} s (step {})", checkpointPath(opt.outDir), sim.time(), sim.steps());
+    // Declared after the writer: destroyed (drained) before it.
+    IoQueue io(opt.backgroundOutput);
+    WallTimes times;
+    // The state and the particles are copied for the writer thread; the frame
+    // log that a checkpoint stores is read there, after the frames before it.
     auto checkpoint = [&] {
-        if (!opt.outDir.empty()) writeCheckpoint(opt.outDir, {sim.state(), runKeys(scene, writer.get())});
+        timed(times.checkpoint, [&] {
+            if (opt.outDir.empty()) return;
+            auto state = std::make_shared<SimState>(sim.state());
+            io.submit([&, state] { writeCheckpoint(opt.outDir, {std::move(*state), runKeys(scene, writer.get())}); });
+        });
     };
     auto output = [&] {
-        sim.record();
-        if (writer) writer->write(sim.particles(), sim.time(), sim.steps());
+        timed(times.output, [&] {
+            sim.record();
+            if (!writer) return;
+            auto frame = std::make_shared<Particles>(sim.particles());
+            io.submit([w = writer.get(), frame, t = sim.time(), n = sim.steps()] { w->write(*frame, t, n); });
+        });
     };
     SignalGuard guard;
     RunResult res;
@@ -172,12 +203,16 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     Progress progress(opt.progress, endTime, totalSteps);
     double particleSteps = 0.0;
     while (sim.steps() < totalSteps) {
-        particleSteps += static_cast<double>(sim.step());
+        std::optional<Fault> fault;
+        timed(times.step, [&] {
+            particleSteps += static_cast<double>(sim.step());
+            fault = sim.check();
+        });
         // A blow-up or a signal ends the run with a last frame and a status that
         // says why. A blown-up state is no place to continue from: the last good
         // checkpoint stays. On a signal the checkpoint comes before the extra
         // frame, so a resumed run drops that frame and writes the scheduled ones.
-        if (auto fault = sim.check()) {
+        if (fault) {
             res.status = fmt::format("blow-up at step {} (t = {:.6g} s): {}", sim.steps(), sim.time(), fault->cause);
             spdlog::error("{}", res.status);
             output();
@@ -202,7 +237,8 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     }
     // The end of a run is a checkpoint too: --resume with a later --end-time extends it.
     if (res.status == "ok" && sim.steps() % checkpointEvery != 0) checkpoint();
-    finishRun(scene, sim, res, progress.seconds(), particleSteps, writer.get(), opt);
+    timed(times.output, [&] { io.drain(); });
+    finishRun(scene, sim, res, progress.seconds(), times, particleSteps, writer.get(), opt);
     return res;
 }
 

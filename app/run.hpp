@@ -17,6 +17,9 @@ struct RunOptions {
     bool progress = true;             // progress line with ETA on the terminal
     bool frames = true;               // particle frames in run.h5 / run.xmf
     bool resume = false;              // continue from outDir/checkpoint.h5
+    // Frames and checkpoints written by a thread of their own while the steps
+    // go on (false: by the stepping thread, as a measure of what that costs).
+    bool backgroundOutput = true;
 };
 
 struct RunResult {

@@ -1,10 +1,12 @@
 // Checkpoint and restart (issue 6): a run stopped and resumed from its
 // checkpoint equals the run that went through, bit for bit for the fluid
 // (same thread count); with blocks within the tolerance Bullet allows.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <iterator>
 #include <thread>
 
 #include "app/checkpoint.hpp"
@@ -20,20 +22,48 @@ std::string tempDir(const std::string& name) {
 }
 
 RunResult runInto(const std::string& dir, const std::string& caseName, const std::vector<std::string>& overrides,
-                  double endTime, bool resume = false) {
+                  double endTime, bool resume = false, bool backgroundOutput = true) {
     Scene scene = buildScene(loadCaseTable(cases_test::casePath(caseName), overrides));
     RunOptions opt;
     opt.outDir = dir;
     opt.progress = false;
     opt.endTime = endTime;
     opt.resume = resume;
+    opt.backgroundOutput = backgroundOutput;
     return runScene(scene, opt);
 }
 
 // The summary without what depends on the wall clock.
 nlohmann::json physics(nlohmann::json j) {
-    for (const char* k : {"wall_seconds", "particle_steps_per_second"}) j.erase(k);
+    for (const char* k : {"wall_seconds", "particle_steps_per_second", "step_seconds", "output_seconds", "checkpoint_seconds"})
+        j.erase(k);
     return j;
+}
+
+// Every frame's positions, in the order of the frames.
+std::vector<std::vector<double>> framePositions(const std::string& dir) {
+    std::vector<std::vector<double>> frames;
+    const hid_t f = H5Fopen((dir + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return frames;
+    for (int k = 0;; ++k) {
+        char name[64];
+        std::snprintf(name, sizeof name, "frames/%06d/position", k);
+        if (H5Lexists(f, "frames", H5P_DEFAULT) <= 0 || H5Oexists_by_name(f, name, H5P_DEFAULT) <= 0) break;
+        const hid_t set = H5Dopen2(f, name, H5P_DEFAULT);
+        const hid_t space = H5Dget_space(set);
+        std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+        H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+        H5Sclose(space);
+        H5Dclose(set);
+        frames.push_back(std::move(v));
+    }
+    H5Fclose(f);
+    return frames;
+}
+
+std::string fileText(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 int frameCount(const std::string& dir) {
@@ -71,6 +101,24 @@ TEST(Restart, StoppedAndResumedDropJetEqualsUninterrupted) {
     EXPECT_EQ(physics(resumed.summary), physics(whole.summary));
     expectSameParticles(readCheckpoint(b).sim.particles, readCheckpoint(a).sim.particles);
     EXPECT_EQ(frameCount(b), frameCount(a));
+    std::filesystem::remove_all(a);
+    std::filesystem::remove_all(b);
+}
+
+// Frames and checkpoints written by the writer thread (the default) are the
+// ones the stepping thread writes: the same frames, index and checkpoint.
+TEST(Output, BackgroundWriterWritesWhatTheSteppingThreadWrites) {
+    const std::string a = tempDir("io_bg"), b = tempDir("io_fg");
+    const RunResult bg = runInto(a, "drop_jet.toml", kJet, 0.5, false, true);
+    const RunResult fg = runInto(b, "drop_jet.toml", kJet, 0.5, false, false);
+    ASSERT_EQ(bg.status, "ok");
+    EXPECT_EQ(physics(bg.summary), physics(fg.summary));
+    const auto framesA = framePositions(a), framesB = framePositions(b);
+    EXPECT_EQ(framesA.size(), 6u);  // t = 0, 0.1, ..., 0.5
+    EXPECT_TRUE(framesA == framesB);
+    EXPECT_EQ(fileText(a + "/run.xmf"), fileText(b + "/run.xmf"));
+    expectSameParticles(readCheckpoint(a).sim.particles, readCheckpoint(b).sim.particles);
+    EXPECT_EQ(readCheckpoint(a).run, readCheckpoint(b).run);
     std::filesystem::remove_all(a);
     std::filesystem::remove_all(b);
 }
