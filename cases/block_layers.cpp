@@ -24,6 +24,10 @@ double supportUnder(const Scene& s, const std::vector<BlockSpec>& placed, double
 // lattice counts would give the fluid one size and Bullet another), heights
 // height_ratio times the width (rounded likewise), gap between neighbours,
 // each resting on whatever lies below it.
+namespace {
+constexpr double kMaxLayerBlocks = 2000;  // 60 times the shipped armour layer's
+}  // namespace
+
 std::vector<BlockSpec> readBlockLayers(const CaseReader& in, const Scene& s) {
     std::vector<BlockSpec> out;
     const double d = s.fluid.spacing;
@@ -37,6 +41,11 @@ std::vector<BlockSpec> readBlockLayers(const CaseReader& in, const Scene& s) {
         const double ratio = in.positive(key + "height_ratio", 1.0), gap = in.nonNegative(key + "gap");
         const long rows = in.integer(key + "rows", 1);
         if (rows < 1 || rows > 2) in.fail(key + "rows", "must be 1 or 2");
+        // Counted before any is placed (placing is quadratic in the blocks).
+        const double most = static_cast<double>(rows) * (x1 - x0) / (std::max(lo, 2 * d) + gap);
+        if (most > kMaxLayerBlocks)
+            in.fail(key + "x_end", fmt::format("makes room for up to {:.3g} blocks; a layer may hold at most {} (each is a "
+                                               "rigid body)", most, kMaxLayerBlocks));
         BlockSpec spec;
         spec.density = in.positive(key + "density");
         spec.friction = in.nonNegative(key + "friction");

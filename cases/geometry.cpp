@@ -1,7 +1,10 @@
 #include "cases/geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <unordered_set>
 
 namespace emps {
 
@@ -20,6 +23,21 @@ void forLattice(const Box& b, double d, F&& f) {
     }
     forEachIndex(lo, hi, [&](const IVec& k) { f(Vec(((k.cast<double>().array() + 0.5) * d).matrix())); });
 }
+
+// The lattice point (k + 1/2) d by its k.
+using LatticeIndex = std::array<int, kDim>;
+LatticeIndex latticeIndex(const Vec& p, double d) {
+    LatticeIndex k;
+    for (int a = 0; a < kDim; ++a) k[static_cast<std::size_t>(a)] = static_cast<int>(std::lround(p[a] / d - 0.5));
+    return k;
+}
+struct LatticeIndexHash {
+    std::size_t operator()(const LatticeIndex& k) const {
+        std::size_t h = 0;
+        for (int v : k) h = h * 0x9E3779B97F4A7C15ull + static_cast<std::uint32_t>(v);
+        return h;
+    }
+};
 
 bool isOpen(const Geometry& g, const Vec& p) { return strictlyInside(g.open, p) && !insideSolid(g, p); }
 
@@ -57,6 +75,18 @@ double bedUnder(const Geometry& g, double x0, double x1) {
     return bed;
 }
 
+double latticePoints(const Geometry& g, double d) {
+    auto points = [d](const Box& b) {
+        double n = 1;
+        for (int a = 0; a < kDim; ++a) n *= std::max(0.0, std::floor(b.hi[a] / d - 0.5) - std::ceil(b.lo[a] / d - 0.5) + 1);
+        return n;
+    };
+    double n = 0;
+    for (const auto& s : g.solids) n += points(s.box);
+    for (const auto& w : g.water) n += points(w);
+    return n;
+}
+
 Particles buildParticles(const Geometry& g, double d, double re) {
     Particles parts;
     // Wall points first, so dummies can be classified against them.
@@ -73,14 +103,23 @@ Particles buildParticles(const Geometry& g, double d, double re) {
             }
             solidPts.push_back(p);
         });
-    auto isWall = [&](const Vec& q) {
-        return insideSolid(g, q) && anyWithin(q, d, re, [&](const Vec& x) { return isOpen(g, x); });
-    };
-    for (const auto& p : solidPts) {
-        if (isWall(p))
-            parts.add(p, Vec::Zero(), Kind::Wall);
-        else if (anyWithin(p, d, re, isWall))
-            parts.add(p, Vec::Zero(), Kind::Dummy);
+    // Walls found once each and kept by lattice index: the dummies' test then
+    // looks them up instead of asking every neighbour's neighbours for open
+    // space (625 tests a point in 2D; a case of 10^6 points took minutes).
+    std::vector<std::uint8_t> wall(solidPts.size());
+    std::unordered_set<LatticeIndex, LatticeIndexHash> walls;
+    for (std::size_t i = 0; i < solidPts.size(); ++i) {
+        wall[i] = anyWithin(solidPts[i], d, re, [&](const Vec& x) { return isOpen(g, x); });
+        if (wall[i]) walls.insert(latticeIndex(solidPts[i], d));
+    }
+    // A lattice point is a wall point only if it is a solid point (strictly
+    // inside a shape): every such point is in solidPts once.
+    auto isWall = [&](const Vec& q) { return walls.count(latticeIndex(q, d)) > 0; };
+    for (std::size_t i = 0; i < solidPts.size(); ++i) {
+        if (wall[i])
+            parts.add(solidPts[i], Vec::Zero(), Kind::Wall);
+        else if (anyWithin(solidPts[i], d, re, isWall))
+            parts.add(solidPts[i], Vec::Zero(), Kind::Dummy);
     }
     for (const auto& w : g.water)
         forLattice(w, d, [&](const Vec& p) {

@@ -35,6 +35,10 @@ inline Box planeBox(double x0, double z0, double x1, double z1) {
 // support), the rest are dropped. Water points inside the open space become Fluid.
 Particles buildParticles(const Geometry& g, double spacing, double re);
 bool insideSolid(const Geometry& g, const Vec& p);
+// How many lattice points buildParticles visits (the solids' and the water
+// bodies'), counted without visiting them: a bound on the particles and on
+// the builder's memory, for refusing a case that is too large.
+double latticePoints(const Geometry& g, double spacing);
 // Bounding box of all particles a geometry can hold (solids and open space).
 Box extent(const Geometry& g);
 // The bed under x0..x1 (x0 = x1: under a point): the top of the highest

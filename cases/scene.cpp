@@ -21,6 +21,9 @@ constexpr double kMaxAcousticCflAided = 0.4;
 constexpr double kMaxMach = 0.3;
 // Viscous number nu dt / d^2: explicit diffusion with the MPS Laplacian is stable below ~1/(2 dim).
 constexpr double kMaxViscousNumber = 1.0 / (2.0 * kDim);
+// Lattice points a case may hold unless limits.max_particles says more:
+// 2D runs of that size take days; it builds in about 1 s with 0.2 GB.
+constexpr double kMaxParticles = 2e6;
 
 void readCommon(const CaseReader& in, Scene& s) {
     s.name = in.text("name");
@@ -34,9 +37,7 @@ void readCommon(const CaseReader& in, Scene& s) {
     f.dt = in.positive("time.dt");
     s.endTime = in.positive("time.end");
     s.outputInterval = in.positive("time.output_interval");
-    if (s.outputInterval < f.dt) in.fail("time.output_interval", "must be at least one time step");
     s.checkpointInterval = in.positive("time.checkpoint_interval", s.checkpointInterval);
-    if (s.checkpointInterval < f.dt) in.fail("time.checkpoint_interval", "must be at least one time step");
     f.density = in.positive("fluid.density");
     f.viscosity = in.nonNegative("fluid.viscosity");
     f.soundSpeed = in.positive("fluid.sound_speed");
@@ -75,16 +76,24 @@ double acousticLimit(const FluidParams& f) { return aided(f) ? kMaxAcousticCflAi
 
 // The limits refuse a case before the run; the stress sweeps
 // (docs/stability.md) turn them into warnings to find where the scheme fails.
-void checkLimits(const CaseReader& in, const Scene& s) {
-    const auto& f = s.fluid;
+auto limitRule(const CaseReader& in) {
     const bool enforce = in.flag("numerics.enforce_limits", true);
-    auto limit = [&](const std::string& key, const std::string& rule) {
+    return [&in, enforce](const std::string& key, const std::string& rule) {
         if (enforce) in.fail(key, rule);
         spdlog::warn("{} {} (numerics.enforce_limits = false)", key, rule);
     };
+}
+
+// The time step's limits, checked before anything that follows from the step
+// (the intervals, the scene's own sampling): a step 10^4 too large is the
+// cause to name, not the output interval it then exceeds.
+void checkStepLimits(const CaseReader& in, const Scene& s) {
+    const auto& f = s.fluid;
+    const auto limit = limitRule(in);
     const double cfl = f.soundSpeed * f.dt / f.spacing;
     if (cfl > acousticLimit(f) + 1e-12)
-        limit("time.dt", fmt::format("breaks the acoustic CFL condition: c dt / d = {:.3g} > {}{}", cfl, acousticLimit(f),
+        limit("time.dt", fmt::format("breaks the acoustic CFL condition: c dt / d = {:.3g} m/s x {:.3g} s / {:.3g} m = {:.3g} "
+                                     "> {}{}", f.soundSpeed, f.dt, f.spacing, cfl, acousticLimit(f),
                                      aided(f) ? "" : fmt::format(" ({} with the collision model on)", kMaxAcousticCflAided)));
     const double vis = f.viscosity * f.dt / (f.spacing * f.spacing);
     if (vis > kMaxViscousNumber)
@@ -94,6 +103,14 @@ void checkLimits(const CaseReader& in, const Scene& s) {
     if (diffusion > kMaxViscousNumber)
         limit("numerics.density_diffusion", fmt::format("breaks the diffusion limit: delta c r_e dt / d^2 = {:.3g} > {:.3g}",
                                                         diffusion, kMaxViscousNumber));
+    if (s.outputInterval < f.dt) in.fail("time.output_interval", "must be at least one time step");
+    if (s.checkpointInterval < f.dt) in.fail("time.checkpoint_interval", "must be at least one time step");
+}
+
+// The limits that need the scene: its velocity scale.
+void checkLimits(const CaseReader& in, const Scene& s) {
+    const auto& f = s.fluid;
+    const auto limit = limitRule(in);
     const double mach = s.velocityScale / f.soundSpeed;
     if (mach > kMaxMach)
         limit("fluid.sound_speed", fmt::format("gives a Mach number u_max / c = {:.3g} / {:.3g} = {:.2f} > {} "
@@ -207,12 +224,12 @@ const std::map<std::string, SceneBuilder>& sceneBuilders() {
         {"hydrostatic", buildHydrostatic}, {"dam_break", buildDamBreak}, {"drop_jet", buildDropJet}};
     return builders;
 }
-}  // namespace
 
-Scene buildScene(const toml::table& root) {
-    CaseReader in(root);
+// Everything of a scene but its particles.
+Scene sceneWithoutParticles(const CaseReader& in) {
     Scene s;
     readCommon(in, s);
+    checkStepLimits(in, s);
     const auto builder = sceneBuilders().find(s.type);
     if (builder == sceneBuilders().end()) {
         std::string known;
@@ -222,12 +239,73 @@ Scene buildScene(const toml::table& root) {
     builder->second(in, s);
     readBlocks(in, s);
     readProbes(in, s);
+    checkLimits(in, s);  // before the particles are made: a refused case costs nothing
+    return s;
+}
+
+// Calls f(path, node) for every number of the table, depth first.
+template <class F>
+void forEachNumber(toml::node& node, const std::string& path, F&& f) {
+    if (auto* t = node.as_table()) {
+        for (auto& [k, v] : *t) forEachNumber(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), f);
+    } else if (auto* a = node.as_array()) {
+        for (std::size_t i = 0; i < a->size(); ++i) forEachNumber(*a->get(i), fmt::format("{}.{}", path, i), f);
+    } else if (node.is_integer() || node.is_floating_point()) {
+        f(path, node);
+    }
+}
+
+// The key to name when a case is too large. A scene of ordinary shape (its
+// extents within 100:1) is fine in every direction: the spacing is at fault.
+// An elongated one has a length typed in the wrong unit: the number whose
+// tenfold change (down or up) shrinks the scene the most, each trial
+// building the geometry only.
+std::string largestCause(const toml::table& root, const Scene& scene, double points) {
+    const Box e = extent(scene.geometry);
+    const Vec size = e.hi - e.lo;
+    if (size.maxCoeff() <= 100 * size.minCoeff()) return "particles.spacing";
+    std::string cause = "particles.spacing";
+    double best = points;
+    std::vector<std::string> paths;
+    toml::table probe = root;
+    forEachNumber(probe, "", [&](const std::string& path, toml::node&) { paths.push_back(path); });
+    for (std::size_t k = 0; k < paths.size(); ++k)
+        for (double factor : {0.1, 10.0}) {
+            if (paths[k].rfind("particles.", 0) == 0) continue;
+            toml::table trial = root;
+            std::size_t seen = 0;
+            forEachNumber(trial, "", [&](const std::string&, toml::node& n) {
+                if (seen++ != k) return;
+                if (auto* i = n.as_integer()) *i = static_cast<std::int64_t>(std::llround(i->get() * factor));
+                else if (auto* x = n.as_floating_point()) *x = x->get() * factor;
+            });
+            try {
+                const CaseReader in(trial);
+                const Scene s = sceneWithoutParticles(in);
+                const double n = latticePoints(s.geometry, s.fluid.spacing);
+                if (n < 0.5 * best) best = n, cause = paths[k];
+            } catch (const CaseError&) {
+            }
+        }
+    return cause;
+}
+}  // namespace
+
+Scene buildScene(const toml::table& root) {
+    CaseReader in(root);
+    Scene s = sceneWithoutParticles(in);
+    const double points = latticePoints(s.geometry, s.fluid.spacing);
+    const double maxPoints = in.positive("limits.max_particles", kMaxParticles);
     const double jitter = in.nonNegative("perturbation.jitter", 0.0);
     if (jitter > 0.01) in.fail("perturbation.jitter", fmt::format("must be at most 0.01 of the spacing (got {})", jitter));
     const long seed = in.integer("perturbation.seed", 0);
     if (seed < 0) in.fail("perturbation.seed", "must be >= 0");
-    checkLimits(in, s);  // before the particles are made: a refused case costs nothing
     in.rejectUnknown();
+    if (points > maxPoints)
+        in.fail(largestCause(root, s, points),
+                fmt::format("makes the case too large: its shapes hold {:.3g} lattice points at d = {:.3g} m, above the "
+                            "limit of {:.3g} (limits.max_particles raises it)",
+                            points, s.fluid.spacing, maxPoints));
     s.particles = buildParticles(s.geometry, s.fluid.spacing, s.res.re);
     if (s.rigid) {
         // The initial water leaves the blocks' room (coupling/ adds their particles).

@@ -1,5 +1,9 @@
 // Bad input gets a clear error naming the key and the line.
+#include <chrono>
 #include <gtest/gtest.h>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cases/case_file.hpp"
 #include "cases/scene.hpp"
@@ -185,4 +189,42 @@ TEST(CaseFile, BlockLayersRestWithoutOverlapAndFollowTheirSeed) {
         } catch (const CaseError& e) {
             EXPECT_NE(std::string(e.what()).find("block_layers.0."), std::string::npos) << e.what();
         }
+}
+
+namespace {
+// The error a shipped case gives with the overrides, and how long it took (s).
+std::pair<std::string, double> shippedError(const std::string& file, const std::vector<std::string>& overrides) {
+    const auto start = std::chrono::steady_clock::now();
+    std::string what;
+    try {
+        buildScene(loadCaseTable(std::string(EMPS_SOURCE_DIR) + "/cases/" + file, overrides));
+    } catch (const CaseError& e) {
+        what = e.what();
+    }
+    return {what, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+}
+}  // namespace
+
+// A length typed in the wrong unit or a spacing far too fine is refused
+// before the particles are made, naming the key (issue 19: these two
+// lengths once kept the builder busy for minutes); a step 10^4 too large is
+// refused for the acoustic limit, not for the output interval it exceeds.
+TEST(CaseFile, TooLargeOrTooCoarseCasesNameTheirRootCause) {
+    struct Bad {
+        const char* file;
+        std::vector<std::string> overrides;
+        const char* key;   // the root cause named
+        const char* rule;  // and why
+    };
+    const Bad bad[] = {{"drop_jet_level.toml", {"channel.downstream_length=1300000.0"}, "channel.downstream_length", "too large"},
+                       {"block_dislodgement.toml", {"channel.bed_drop=2300.0"}, "channel.bed_drop", "too large"},
+                       {"drop_jet.toml", {"particles.spacing=5e-6", "time.dt=1e-7"}, "particles.spacing", "too large"},
+                       {"drop_jet.toml", {"limits.max_particles=1e3"}, "particles.spacing", "too large"},
+                       {"drop_jet.toml", {"time.dt=0.5"}, "time.dt", "acoustic"}};
+    for (const auto& b : bad) {
+        const auto [what, seconds] = shippedError(b.file, b.overrides);
+        EXPECT_NE(what.find(std::string("'") + b.key + "'"), std::string::npos) << what;
+        EXPECT_NE(what.find(b.rule), std::string::npos) << what;
+        EXPECT_LT(seconds, 2.0) << what;
+    }
 }

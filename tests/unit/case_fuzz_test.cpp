@@ -1,10 +1,16 @@
 // Randomised mutation of the shipped case files: every mutant either builds a
 // scene or is refused with a CaseError; nothing else escapes (no crash, no
 // other exception). The count of inputs tried is printed.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <random>
 #include <sstream>
+#include <sys/resource.h>
+#include <fmt/format.h>
 
 #include "cases/case_file.hpp"
 #include "cases/scene.hpp"
@@ -72,4 +78,75 @@ TEST(CaseFuzz, MutantsBuildOrAreRefusedCleanly) {
     }
     std::cout << "case-file fuzz: " << tried << " mutants, " << refused << " refused with a CaseError\n";
     EXPECT_GT(refused, tried / 4);  // the mutations do hit the checks
+}
+
+namespace {
+// Every number of the table, depth first, as (node) pointers.
+void numbers(toml::node& node, std::vector<toml::node*>& out) {
+    if (auto* t = node.as_table()) {
+        for (auto& [k, v] : *t) numbers(v, out);
+    } else if (auto* a = node.as_array()) {
+        for (std::size_t i = 0; i < a->size(); ++i) numbers(*a->get(i), out);
+    } else if (node.is_integer() || node.is_floating_point()) {
+        out.push_back(&node);
+    }
+}
+}  // namespace
+
+// Numbers typed in the wrong unit: one or two numbers of a shipped case
+// scaled by 10^k, |k| = 1..6, 10^4 mutants over all shipped cases. Each
+// builds or is refused with a CaseError within 5 s (a length 10^6 too long
+// once made the builder run for minutes and die of bad_alloc; a case at the
+// particle limit builds in about 1 s), and the process's peak memory stays
+// under 2 GB.
+TEST(CaseFuzz, NumbersScaledByPowersOfTenBuildOrAreRefusedQuickly) {
+    std::mt19937 rng(20261216);
+    std::vector<std::pair<std::string, toml::table>> cases;
+    for (const auto& f : std::filesystem::directory_iterator(std::string(EMPS_SOURCE_DIR) + "/cases"))
+        if (f.path().extension() == ".toml") cases.emplace_back(f.path().filename().string(), loadCaseTable(f.path().string()));
+    std::sort(cases.begin(), cases.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    ASSERT_GE(cases.size(), 10u);
+    long tried = 0, refused = 0;
+    double slowest = 0;
+    std::string slowestMutant;
+    const int perCase = static_cast<int>(std::ceil(10000.0 / static_cast<double>(cases.size())));
+    for (const auto& [file, table] : cases) {
+        for (int k = 0; k < perCase; ++k) {
+            toml::table m = table;
+            std::vector<toml::node*> nums;
+            numbers(m, nums);
+            ASSERT_FALSE(nums.empty());
+            std::string what = file;
+            for (int c = 0, n = 1 + static_cast<int>(rng() % 2); c < n; ++c) {
+                toml::node* x = nums[rng() % nums.size()];
+                const int power = static_cast<int>(1 + rng() % 6) * (rng() % 2 ? 1 : -1);
+                const double factor = std::pow(10.0, power);
+                if (auto* i = x->as_integer()) *i = static_cast<std::int64_t>(std::llround(static_cast<double>(i->get()) * factor));
+                else *x->as_floating_point() = x->as_floating_point()->get() * factor;
+                what += fmt::format(" x1e{}", power);
+            }
+            ++tried;
+            const auto start = std::chrono::steady_clock::now();
+            try {
+                buildScene(m);
+            } catch (const CaseError&) {
+                ++refused;
+            } catch (const std::exception& e) {
+                ADD_FAILURE() << what << ": " << e.what();
+            }
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (seconds > slowest) {
+                std::ostringstream text;
+                text << m;
+                slowest = seconds, slowestMutant = what + "\n" + text.str();
+            }
+        }
+    }
+    rusage use{};
+    getrusage(RUSAGE_SELF, &use);
+    std::cout << "scaled numbers: " << tried << " mutants, " << refused << " refused; slowest " << slowest
+              << " s; peak memory " << use.ru_maxrss / 1024 << " MB\n";
+    EXPECT_GE(tried, 10000);
+    EXPECT_LT(slowest, 5.0) << slowestMutant;
+    EXPECT_LT(use.ru_maxrss, 2L * 1024 * 1024);  // kB
 }
