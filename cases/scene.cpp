@@ -256,12 +256,15 @@ void forEachNumber(toml::node& node, const std::string& path, F&& f) {
 }
 
 // The key to name when a case is too large. A scene of ordinary shape (its
-// extents within 100:1) is fine in every direction: the spacing is at fault.
+// extents, water included, within 100:1) is fine in every direction: the
+// spacing is at fault.
 // An elongated one has a length typed in the wrong unit: the number whose
-// tenfold change (down or up) shrinks the scene the most, each trial
-// building the geometry only.
+// change by a power of ten (up to 10^6, down or up) shrinks the scene the
+// most, each trial building the geometry only (a trial the checks refuse,
+// a sill above its walls say, tells nothing).
 std::string largestCause(const toml::table& root, const Scene& scene, double points) {
-    const Box e = extent(scene.geometry);
+    Box e = extent(scene.geometry);
+    for (const auto& w : scene.geometry.water) e.lo = e.lo.cwiseMin(w.lo), e.hi = e.hi.cwiseMax(w.hi);
     const Vec size = e.hi - e.lo;
     if (size.maxCoeff() <= 100 * size.minCoeff()) return "particles.spacing";
     std::string cause = "particles.spacing";
@@ -270,7 +273,7 @@ std::string largestCause(const toml::table& root, const Scene& scene, double poi
     toml::table probe = root;
     forEachNumber(probe, "", [&](const std::string& path, toml::node&) { paths.push_back(path); });
     for (std::size_t k = 0; k < paths.size(); ++k)
-        for (double factor : {0.1, 10.0}) {
+        for (double factor : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6}) {
             if (paths[k].rfind("particles.", 0) == 0) continue;
             toml::table trial = root;
             std::size_t seen = 0;

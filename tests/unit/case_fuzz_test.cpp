@@ -150,3 +150,61 @@ TEST(CaseFuzz, NumbersScaledByPowersOfTenBuildOrAreRefusedQuickly) {
     EXPECT_LT(slowest, 5.0) << slowestMutant;
     EXPECT_LT(use.ru_maxrss, 2L * 1024 * 1024);  // kB
 }
+
+namespace {
+// "blocks.0.size.1" (the case's dotted form) as toml++ writes it: "blocks[0].size[1]".
+std::string tomlPath(const std::string& dotted) {
+    std::string out;
+    std::size_t start = 0;
+    while (start <= dotted.size()) {
+        const std::size_t end = std::min(dotted.find('.', start), dotted.size());
+        const std::string part = dotted.substr(start, end - start);
+        const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+        out += index ? "[" + part + "]" : (out.empty() ? "" : ".") + part;
+        start = end + 1;
+    }
+    return out;
+}
+}  // namespace
+
+// Every number of every shipped case multiplied by 10^6, one at a time: the
+// case builds or is refused within 2 s, and a refusal for size names the
+// number that was changed (a length typed in micrometres as metres, say).
+TEST(CaseFuzz, EachNumberTimesAMillionIsRefusedByItsKeyQuickly) {
+    long tried = 0, bySize = 0;
+    for (const auto& f : std::filesystem::directory_iterator(std::string(EMPS_SOURCE_DIR) + "/cases")) {
+        if (f.path().extension() != ".toml") continue;
+        const toml::table table = loadCaseTable(f.path().string());
+        toml::table copy = table;
+        std::vector<toml::node*> nums;
+        numbers(copy, nums);
+        for (std::size_t k = 0; k < nums.size(); ++k) {
+            toml::table m = table;
+            std::vector<toml::node*> mine;
+            numbers(m, mine);
+            if (auto* i = mine[k]->as_integer()) *i = i->get() * 1000000;
+            else *mine[k]->as_floating_point() = mine[k]->as_floating_point()->get() * 1e6;
+            const auto start = std::chrono::steady_clock::now();
+            std::string what;
+            try {
+                buildScene(m);
+            } catch (const CaseError& e) {
+                what = e.what();
+            }
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            ++tried;
+            EXPECT_LT(seconds, 2.0) << f.path().filename() << " number " << k << ": " << what;
+            if (what.find("too large") != std::string::npos) {
+                ++bySize;
+                // The named key's value is the one that was scaled.
+                const auto q0 = what.find('\''), q1 = what.find('\'', q0 + 1);
+                const std::string key = what.substr(q0 + 1, q1 - q0 - 1);
+                const toml::node* named = m.at_path(tomlPath(key)).node();
+                const double value = mine[k]->value<double>().value_or(0.0);
+                EXPECT_EQ(named, mine[k]) << f.path().filename() << ": number " << k << " scaled to " << value << ", " << what;
+            }
+        }
+    }
+    std::cout << "times a million: " << tried << " numbers, " << bySize << " refused for size\n";
+    EXPECT_GT(bySize, 10);
+}
