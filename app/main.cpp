@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     std::string casePath, outDir;
     std::vector<std::string> overrides;
     std::optional<double> endTime;
-    bool resume = false, quiet = false, foregroundOutput = false;
+    bool resume = false, quiet = false, verbose = false, foregroundOutput = false;
 
     auto* run = app.add_subcommand("run", "run a case");
     run->add_option("case", casePath, "case file (TOML)")->required();
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     run->add_option("--end-time", endTime, "simulated time to stop at, s (overrides time.end)");
     run->add_flag("--resume", resume, "continue from the latest checkpoint in --out");
     run->add_flag("--quiet", quiet, "no progress line");
+    run->add_flag("--verbose", verbose, "also a line per frame and per checkpoint");
     run->add_flag("--foreground-output", foregroundOutput,
                   "write frames and checkpoints on the stepping thread (to measure what that costs)");
 
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
         opt.progress = !quiet;
         opt.resume = resume;
         opt.backgroundOutput = !foregroundOutput;
+        if (verbose) spdlog::set_level(spdlog::level::debug);
         spdlog::info("{}: {} particles ({} fluid), output in {}", scene.name, scene.particles.size(),
                      scene.particles.count(emps::Kind::Fluid), opt.outDir);
         const auto res = emps::runScene(scene, opt);

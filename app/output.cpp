@@ -46,7 +46,9 @@ void caseAttributes(hid_t file, const toml::node& node, const std::string& path)
 }
 }  // namespace
 
-FrameWriter::FrameWriter(const std::string& dir, const toml::table& resolvedCase) : dir_(dir) {
+FrameWriter::FrameWriter(const std::string& dir, const toml::table& resolvedCase,
+                         const std::vector<std::pair<std::string, std::string>>& provenance)
+    : dir_(dir) {
     std::filesystem::create_directories(dir);
     const std::string path = dir + "/run.h5";
     file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -55,8 +57,7 @@ FrameWriter::FrameWriter(const std::string& dir, const toml::table& resolvedCase
     std::ostringstream text;
     text << resolvedCase;
     attrString(file_, "case_toml", text.str());
-    attrString(file_, "emps_version", version());
-    attrString(file_, "emps_commit", commit());
+    for (const auto& [name, value] : provenance) attrString(file_, name, value);
     const hid_t g = H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     H5Gclose(g);
 }

@@ -2,6 +2,7 @@
 // Run output: particle frames in HDF5 with an XDMF index for ParaView.
 #include <hdf5.h>
 #include <string>
+#include <utility>
 #include <vector>
 #include <toml++/toml.h>
 
@@ -18,8 +19,10 @@ struct FrameLog {
 
 class FrameWriter {
 public:
-    // Creates dir/run.h5 and writes the resolved case as root attributes.
-    FrameWriter(const std::string& dir, const toml::table& resolvedCase);
+    // Creates dir/run.h5 and writes the resolved case and the run's
+    // provenance (name, value) as root attributes.
+    FrameWriter(const std::string& dir, const toml::table& resolvedCase,
+                const std::vector<std::pair<std::string, std::string>>& provenance);
     // Reopens dir/run.h5 to continue after `log`: frames written after it (the
     // run went on past its last checkpoint) and the end-of-run arrays go.
     FrameWriter(const std::string& dir, const FrameLog& log);

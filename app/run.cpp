@@ -3,6 +3,8 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <ctime>
+#include <fmt/chrono.h>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/os.h>
@@ -70,11 +72,23 @@ std::optional<Checkpoint> readResume(const Scene& scene, const RunOptions& opt) 
     return c;
 }
 
+// Which build made a run, with how many threads, started when (UTC): the
+// same in summary.json and as root attributes of run.h5.
+std::vector<std::pair<std::string, std::string>> provenance() {
+    return {{"emps_version", version()},
+            {"emps_commit", commit()},
+            {"emps_build_type", buildType()},
+            {"emps_compiler", compiler()},
+            {"threads", std::to_string(threadCount())},
+            {"start_time", fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)))}};
+}
+
 // run.h5: a new one, or the resumed run's continued after its checkpoint's frames.
-std::unique_ptr<FrameWriter> openFrames(const Scene& scene, const RunOptions& opt, const nlohmann::json* resumed) {
+std::unique_ptr<FrameWriter> openFrames(const Scene& scene, const RunOptions& opt, const nlohmann::json* resumed,
+                                        const std::vector<std::pair<std::string, std::string>>& origin) {
     if (!opt.frames || opt.outDir.empty()) return nullptr;
     if (resumed) return std::make_unique<FrameWriter>(opt.outDir, FrameLog{resumed->at("frame_times"), resumed->at("frame_counts")});
-    return std::make_unique<FrameWriter>(opt.outDir, scene.resolved);
+    return std::make_unique<FrameWriter>(opt.outDir, scene.resolved, origin);
 }
 
 // What a checkpoint holds beside the simulation's state.
@@ -142,12 +156,13 @@ void timed(double& to, F&& f) {
 }
 
 void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double wall, const WallTimes& times,
-               double particleSteps, FrameWriter* writer, const RunOptions& opt) {
+               double particleSteps, FrameWriter* writer, const RunOptions& opt,
+               const std::vector<std::pair<std::string, std::string>>& origin) {
     auto& j = res.summary;
     j["case"] = scene.name;
     j["scene"] = scene.type;
-    j["emps_version"] = version();
-    j["emps_commit"] = commit();
+    for (const auto& [name, value] : origin)
+        if (name != "threads") j[name] = value;
     j["status"] = res.status;
     j["wall_seconds"] = wall;
     j["particle_steps_per_second"] = wall > 0 ? particleSteps / wall : 0.0;
@@ -171,7 +186,8 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     const double endTime = opt.endTime.value_or(scene.endTime);
     std::optional<Checkpoint> resumed = readResume(scene, opt);
     Simulation sim(scene, endTime, resumed ? std::optional<SimState>(std::move(resumed->sim)) : std::nullopt);
-    std::unique_ptr<FrameWriter> writer = openFrames(scene, opt, resumed ? &resumed->run : nullptr);
+    const auto origin = provenance();
+    std::unique_ptr<FrameWriter> writer = openFrames(scene, opt, resumed ? &resumed->run : nullptr, origin);
     if (resumed) spdlog::info("resumed from {} at t = {:.6g} s (step {})", checkpointPath(opt.outDir), sim.time(), sim.steps());
     // Declared after the writer: destroyed (drained) before it.
     IoQueue io(opt.backgroundOutput);
@@ -181,6 +197,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     auto checkpoint = [&] {
         timed(times.checkpoint, [&] {
             if (opt.outDir.empty()) return;
+            spdlog::debug("checkpoint at t = {:.6g} s (step {})", sim.time(), sim.steps());
             auto state = std::make_shared<SimState>(sim.state());
             io.submit([&, state] { writeCheckpoint(opt.outDir, {std::move(*state), runKeys(scene, writer.get())}); });
         });
@@ -189,6 +206,8 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
         timed(times.output, [&] {
             sim.record();
             if (!writer) return;
+            spdlog::debug("frame at t = {:.6g} s (step {}): {} particles, {} pair searches so far", sim.time(),
+                          sim.steps(), sim.particles().size(), sim.solver().neighbourRebuilds());
             auto frame = std::make_shared<Particles>(sim.particles());
             io.submit([w = writer.get(), frame, t = sim.time(), n = sim.steps()] { w->write(*frame, t, n); });
         });
@@ -238,7 +257,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     // The end of a run is a checkpoint too: --resume with a later --end-time extends it.
     if (res.status == "ok" && sim.steps() % checkpointEvery != 0) checkpoint();
     timed(times.output, [&] { io.drain(); });
-    finishRun(scene, sim, res, progress.seconds(), times, particleSteps, writer.get(), opt);
+    finishRun(scene, sim, res, progress.seconds(), times, particleSteps, writer.get(), opt, origin);
     return res;
 }
 

@@ -5,4 +5,6 @@
 namespace emps {
 const char* version() { return EMPS_VERSION; }
 const char* commit() { return EMPS_COMMIT; }
+const char* buildType() { return EMPS_BUILD_TYPE; }
+const char* compiler() { return EMPS_COMPILER; }
 }  // namespace emps

@@ -35,7 +35,8 @@ RunResult runInto(const std::string& dir, const std::string& caseName, const std
 
 // The summary without what depends on the wall clock.
 nlohmann::json physics(nlohmann::json j) {
-    for (const char* k : {"wall_seconds", "particle_steps_per_second", "step_seconds", "output_seconds", "checkpoint_seconds"})
+    for (const char* k : {"wall_seconds", "particle_steps_per_second", "step_seconds", "output_seconds",
+                          "checkpoint_seconds", "start_time"})
         j.erase(k);
     return j;
 }
