@@ -46,6 +46,24 @@ void caseAttributes(hid_t file, const toml::node& node, const std::string& path)
 }
 }  // namespace
 
+namespace {
+// ParaView's view of a 2D frame: a vector field as (x, 0, z), as DualSPHysics
+// writes it, so that z is up in the 3D view and Glyph finds a 3-component
+// vector. In single precision: they are for viewing (12 bytes a particle
+// each); the N x 2 doubles stay for analysis and scripts (README).
+constexpr bool kSpatialCopies = kDim == 2;
+void writeSpatial(hid_t group, const std::string& name, const std::vector<Vec>& v, const char* units) {
+    std::vector<float> xyz(3 * v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        xyz[3 * i] = static_cast<float>(v[i][0]);
+        xyz[3 * i + 1] = 0.0f;
+        xyz[3 * i + 2] = static_cast<float>(v[i][kUp]);
+    }
+    h5::write(group, name.c_str(), H5T_NATIVE_FLOAT, xyz.data(), v.size(), 3);
+    if (*units) h5::attrOnDataset(group, name.c_str(), "units", units);
+}
+}  // namespace
+
 FrameWriter::FrameWriter(const std::string& dir, const toml::table& resolvedCase,
                          const std::vector<std::pair<std::string, std::string>>& provenance)
     : dir_(dir) {
@@ -102,6 +120,8 @@ void FrameWriter::write(const Particles& p, double time, long step) {
         if (!info.inFrames) return;
         h5::writeField(g, info.name, field);
         if (*info.units) h5::attrOnDataset(g, info.name, "units", info.units);
+        if constexpr (kSpatialCopies && std::is_same_v<typename std::decay_t<decltype(field)>::value_type, Vec>)
+            writeSpatial(g, std::string(info.name) + "_xyz", field, info.units);
     });
     // The frame's cells for ParaView: one vertex per particle. Without this
     // connectivity VTK's Xdmf3 reader makes points and no cells, which its
@@ -160,17 +180,21 @@ void FrameWriter::writeXdmf() const {
             out.print("<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{0}\" NodesPerElement=\"1\">\n<DataItem "
                       "Dimensions=\"{0}\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">{1}/index</DataItem>\n</Topology>\n",
                       n, g);
-            out.print("<Geometry GeometryType=\"{}\">\n<DataItem Dimensions=\"{} {}\" NumberType=\"Float\" Precision=\"8\" "
-                      "Format=\"HDF\">{}/position</DataItem>\n</Geometry>\n",
-                      kDim == 2 ? "XY" : "XYZ", n, kDim, g);
+            out.print("<Geometry GeometryType=\"XYZ\">\n<DataItem Dimensions=\"{} 3\" NumberType=\"Float\" Precision=\"{}\" "
+                      "Format=\"HDF\">{}/{}</DataItem>\n</Geometry>\n",
+                      n, kSpatialCopies ? 4 : 8, g, kSpatialCopies ? "position_xyz" : "position");
             forEachField(none, [&](FieldInfo info, const auto& field) {
                 using T = typename std::decay_t<decltype(field)>::value_type;
                 if (!info.inFrames || std::string_view(info.name) == "position") return;
                 const bool vector = h5::valuesPer<T>() > 1;
-                const std::string dims = vector ? fmt::format("{} {}", n, kDim) : fmt::format("{}", n);
+                const std::string dims = vector ? fmt::format("{} 3", n) : fmt::format("{}", n);
+                const bool copy = vector && kSpatialCopies;
+                const std::string set = std::string(info.name) + (copy ? "_xyz" : "");
+                // The particles' ids as VTK's global ids: they follow a particle from frame to frame.
+                const char* type = vector ? "Vector" : std::string_view(info.name) == "id" ? "GlobalId" : "Scalar";
                 out.print("<Attribute Name=\"{0}\" AttributeType=\"{1}\" Center=\"Node\">\n<DataItem Dimensions=\"{2}\" "
-                          "{3} Format=\"HDF\">{4}/{0}</DataItem>\n</Attribute>\n",
-                          info.name, vector ? "Vector" : "Scalar", dims, xdmfNumberType<T>(), g);
+                          "{3} Format=\"HDF\">{4}/{5}</DataItem>\n</Attribute>\n",
+                          info.name, type, dims, copy ? "NumberType=\"Float\" Precision=\"4\"" : xdmfNumberType<T>(), g, set);
             });
             out.print("</Grid>\n");
         }
