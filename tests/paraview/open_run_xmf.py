@@ -11,6 +11,7 @@ import os
 import sys
 
 import h5py
+import numpy
 from paraview.simple import ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, Render, SaveScreenshot, Show, Xdmf3ReaderS, servermanager
 
 out = os.path.abspath(sys.argv[1])
@@ -55,7 +56,6 @@ view.ViewTime = times[-1]
 shown = Show(reader, view)
 ColorBy(shown, ("POINTS", "pressure"))
 # The colour range from percentiles: one spike on a wall would set it otherwise.
-import numpy
 low, high = numpy.percentile(pressure, [1, 99])
 GetColorTransferFunction("pressure").RescaleTransferFunction(float(low), float(max(high, low + 1.0)))
 # The particles lie in the x-z plane: look along +y with z up (ParaView's
