@@ -64,5 +64,6 @@ find_program(PVPYTHON pvpython)
 find_program(XVFB_RUN xvfb-run)
 set(EMPS_PARAVIEW_RUN ${CMAKE_BINARY_DIR}/paraview_run)
 add_test(NAME ParaView.OpensRunXmf
-         COMMAND sh -c "rm -rf '${EMPS_PARAVIEW_RUN}' && '$<TARGET_FILE:emps_cli>' run '${CMAKE_SOURCE_DIR}/cases/dam_break.toml' --quiet --end-time 0.05 --out '${EMPS_PARAVIEW_RUN}' && ${XVFB_RUN} -a -s '-screen 0 1024x768x24' ${PVPYTHON} '${CMAKE_CURRENT_SOURCE_DIR}/paraview/open_run_xmf.py' '${EMPS_PARAVIEW_RUN}' && ${XVFB_RUN} -a -s '-screen 0 1024x768x24' ${PVPYTHON} '${CMAKE_SOURCE_DIR}/scripts/paraview_figures.py' '${EMPS_PARAVIEW_RUN}' && test -s '${EMPS_PARAVIEW_RUN}/paraview_fig1_speed.png'")
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/paraview/check_paraview.sh $<TARGET_FILE:emps_cli> ${CMAKE_SOURCE_DIR}
+                 ${EMPS_PARAVIEW_RUN} ${PVPYTHON} ${XVFB_RUN})
 set_tests_properties(ParaView.OpensRunXmf PROPERTIES LABELS unit TIMEOUT 600)
