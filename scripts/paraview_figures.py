@@ -43,6 +43,14 @@ def colour(display, name, low, high, title):
     bar.ComponentTitle = ""
 
 
+def save(view, bounds, title, path):
+    """Titles the view, faces the x-z plane over bounds and writes it to path."""
+    pv.Show(pv.Text(Text=title), view).FontSize = 14
+    face_xz(view, bounds)
+    pv.SaveScreenshot(path, view, ImageResolution=SIZE)
+    return path
+
+
 def fetched(proxy):
     """The proxy's output as one VTK data set (the Xdmf3 reader may wrap it in a multiblock)."""
     data = pv.servermanager.Fetch(proxy)
@@ -62,12 +70,8 @@ def figure_1(out):
     shown.PointSize = 3
     grid = fetched(speed)
     colour(shown, "speed", 0.0, numpy.percentile(vtk_to_numpy(grid.GetPointData().GetArray("speed")), 99), "speed (m/s)")
-    text = pv.Text(Text=f"particles at t = {last:.2f} s, coloured by speed")
-    pv.Show(text, view).FontSize = 14
-    face_xz(view, grid.GetBounds())
-    path = os.path.join(out, "paraview_fig1_speed.png")
-    pv.SaveScreenshot(path, view, ImageResolution=SIZE)
-    return path
+    return save(view, grid.GetBounds(), f"particles at t = {last:.2f} s, coloured by speed",
+                os.path.join(out, "paraview_fig1_speed.png"))
 
 
 def mean_flow_image(out):
@@ -124,12 +128,8 @@ def figure_2(out):
         pv.ColorBy(traced, None)
         traced.AmbientColor = traced.DiffuseColor = [1.0, 1.0, 1.0]
         traced.LineWidth = 1.5
-    text = pv.Text(Text="time-averaged velocity and streamlines")
-    pv.Show(text, view).FontSize = 14
-    face_xz(view, image.GetBounds())
-    path = os.path.join(out, "paraview_fig2_streamlines.png")
-    pv.SaveScreenshot(path, view, ImageResolution=SIZE)
-    return path
+    return save(view, image.GetBounds(), "time-averaged velocity and streamlines",
+                os.path.join(out, "paraview_fig2_streamlines.png"))
 
 
 def main(out):
