@@ -79,17 +79,11 @@ void Solver::extrapolateWallPressure() {
         });
 }
 
-}  // namespace emps
-
-
-namespace emps {
-
 // N_i = sum_j w_grad(r_ij) over all partners within r_e, at r* (from the
 // factors of the number-density pass), at least n0_grad: a particle with
 // fewer partners than the lattice's (at a free surface, in a splash) keeps
-// the paper's factor, which its deficient sum would inflate. Measured
-// (docs/validation.md): without the floor a splash particle was thrown out
-// of the impact tank; with the floor only below n_i = 0.97 n0 as well.
+// the paper's factor, which its deficient sum would inflate until a splash
+// particle is thrown out of the scene (docs/validation.md).
 void Solver::gradientNorms() {
     const Vec* pos = p_.pos.data();
     const double* gf = gradFactor_.data();
