@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_set>
+#include <utility>
 
 namespace emps {
 
@@ -13,13 +14,20 @@ bool strictlyInside(const Box& b, const Vec& p) {
     return (p.array() > b.lo.array()).all() && (p.array() < b.hi.array()).all();
 }
 
+// The first and last k of the lattice points (k + 1/2) d inside b along
+// axis a, in double: counting them must not overflow an int.
+std::pair<double, double> latticeRange(const Box& b, double d, int a) {
+    return {std::ceil(b.lo[a] / d - 0.5 - 1e-9), std::floor(b.hi[a] / d - 0.5 + 1e-9)};
+}
+
 // Calls f(point) for every lattice point (k + 1/2) d inside box b.
 template <class F>
 void forLattice(const Box& b, double d, F&& f) {
     IVec lo, hi;
     for (int a = 0; a < kDim; ++a) {
-        lo[a] = static_cast<int>(std::ceil(b.lo[a] / d - 0.5 - 1e-9));
-        hi[a] = static_cast<int>(std::floor(b.hi[a] / d - 0.5 + 1e-9));
+        const auto [first, last] = latticeRange(b, d, a);
+        lo[a] = static_cast<int>(first);
+        hi[a] = static_cast<int>(last);
     }
     forEachIndex(lo, hi, [&](const IVec& k) { f(Vec(((k.cast<double>().array() + 0.5) * d).matrix())); });
 }
@@ -78,7 +86,10 @@ double bedUnder(const Geometry& g, double x0, double x1) {
 double latticePoints(const Geometry& g, double d) {
     auto points = [d](const Box& b) {
         double n = 1;
-        for (int a = 0; a < kDim; ++a) n *= std::max(0.0, std::floor(b.hi[a] / d - 0.5) - std::ceil(b.lo[a] / d - 0.5) + 1);
+        for (int a = 0; a < kDim; ++a) {
+            const auto [first, last] = latticeRange(b, d, a);
+            n *= std::max(0.0, last - first + 1);
+        }
         return n;
     };
     double n = 0;

@@ -245,10 +245,10 @@ Scene sceneWithoutParticles(const CaseReader& in) {
 
 // Calls f(path, node) for every number of the table, depth first.
 template <class F>
-void forEachNumber(toml::node& node, const std::string& path, F&& f) {
-    if (auto* t = node.as_table()) {
-        for (auto& [k, v] : *t) forEachNumber(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), f);
-    } else if (auto* a = node.as_array()) {
+void forEachNumber(const toml::node& node, const std::string& path, F&& f) {
+    if (const auto* t = node.as_table()) {
+        for (const auto& [k, v] : *t) forEachNumber(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), f);
+    } else if (const auto* a = node.as_array()) {
         for (std::size_t i = 0; i < a->size(); ++i) forEachNumber(*a->get(i), fmt::format("{}.{}", path, i), f);
     } else if (node.is_integer() || node.is_floating_point()) {
         f(path, node);
@@ -269,24 +269,22 @@ std::string largestCause(const toml::table& root, const Scene& scene, double poi
     if (size.maxCoeff() <= 100 * size.minCoeff()) return "particles.spacing";
     std::string cause = "particles.spacing";
     double best = points;
-    std::vector<std::string> paths;
-    toml::table probe = root;
-    forEachNumber(probe, "", [&](const std::string& path, toml::node&) { paths.push_back(path); });
-    for (std::size_t k = 0; k < paths.size(); ++k)
+    std::vector<std::pair<std::string, const toml::node*>> numbers;
+    forEachNumber(root, "", [&](const std::string& path, const toml::node& n) {
+        if (path.rfind("particles.", 0) != 0) numbers.emplace_back(path, &n);
+    });
+    for (const auto& [path, node] : numbers)
         for (double factor : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6}) {
-            if (paths[k].rfind("particles.", 0) == 0) continue;
             toml::table trial = root;
-            std::size_t seen = 0;
-            forEachNumber(trial, "", [&](const std::string&, toml::node& n) {
-                if (seen++ != k) return;
-                if (auto* i = n.as_integer()) *i = static_cast<std::int64_t>(std::llround(i->get() * factor));
-                else if (auto* x = n.as_floating_point()) *x = x->get() * factor;
-            });
             try {
+                // The trial value as a --set would give it (an integer stays one).
+                const auto* i = node->as_integer();
+                applyOverride(trial, path + "=" + (i ? fmt::format("{}", std::llround(static_cast<double>(i->get()) * factor))
+                                                     : fmt::format("{:.17e}", node->value<double>().value_or(0.0) * factor)));
                 const CaseReader in(trial);
                 const Scene s = sceneWithoutParticles(in);
                 const double n = latticePoints(s.geometry, s.fluid.spacing);
-                if (n < 0.5 * best) best = n, cause = paths[k];
+                if (n < 0.5 * best) best = n, cause = path;
             } catch (const CaseError&) {
             }
         }

@@ -30,18 +30,18 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
     // contiguous runs of memory ahead of it (cache locality; a half-pair search).
     cells_.build(grid_, p_.pos);
     p_.permute(cells_.sorted, sortSpare_);
-    if (force_.size() == n) {  // a search after the prediction: the viscous part is summed already
+    // A search after the prediction: what the step holds per particle so far
+    // (the viscous part of the boundary forces, the starting velocities)
+    // follows the particles into their new order.
+    auto follow = [&](std::vector<Vec>& v) {
+        if (v.size() != n) return;
         forceOrder_.resize(n);
 #pragma omp parallel for schedule(static)
-        for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = force_[cells_.sorted[k]];
-        force_.swap(forceOrder_);
-    }
-    if (startVel_.size() == n) {  // likewise the step's starting velocities
-        forceOrder_.resize(n);
-#pragma omp parallel for schedule(static)
-        for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = startVel_[cells_.sorted[k]];
-        startVel_.swap(forceOrder_);
-    }
+        for (std::size_t k = 0; k < n; ++k) forceOrder_[k] = v[cells_.sorted[k]];
+        v.swap(forceOrder_);
+    };
+    follow(force_);
+    follow(startVel_);
     // Wall and block particles with no moving fluid in their cell or the
     // adjacent ones are out of reach of every fluid particle this step: they
     // get no pairs.

@@ -193,7 +193,7 @@ private:
     std::vector<Vec> pairSum_;  // per-particle sums of the pair terms of the current operator
     std::vector<Vec> delta_;    // stability aids' velocity or position changes
     std::vector<Vec> force_;
-    std::vector<Vec> forceOrder_;
+    std::vector<Vec> forceOrder_;  // the spare for reordering them (and startVel_) after a search
     std::vector<Vec> startVel_;  // u^n, for the continuity density
     PairSums<double> scalarSums_;
     PairSums<Vec> vecSums_;
