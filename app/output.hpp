@@ -1,9 +1,11 @@
 #pragma once
 // Run output: particle frames in HDF5 with an XDMF index for ParaView.
 #include <hdf5.h>
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
+#include <fmt/os.h>
 #include <toml++/toml.h>
 
 #include "diagnostics/metrics.hpp"
@@ -34,14 +36,23 @@ public:
     // A rows x cols array of doubles at path (groups created as needed).
     // A result array (the blocks' series, the mean flow), with its column names and units as attributes.
     void writeArray(const NamedArray& a);
+    // After the arrays: the mean flow and the blocks (sizes in the order of
+    // their series) as grids ParaView draws, added to run.xmf.
+    void writeViews(const std::vector<NamedArray>& arrays, const std::vector<Vec>& blockSizes);
     int frames() const { return static_cast<int>(log_.times.size()); }
     const FrameLog& log() const { return log_; }
 
 private:
     void writeXdmf() const;
+    void writeXdmfViews(fmt::ostream& out) const;
+    void writeMeanFlowView(const NamedArray& u, const NamedArray& w, const std::vector<double>& originCell);
+    void writeBlockViews(const std::vector<const NamedArray*>& series, const std::vector<Vec>& blockSizes);
     std::string dir_;
     hid_t file_ = -1;
     FrameLog log_;
+    std::array<std::size_t, 2> meanFlow_ = {0, 0};  // rows (z) and columns (x) of the mean-flow grid, once written
+    std::vector<double> blockTimes_;                 // the blocks' sample times, once written
+    std::size_t blockCount_ = 0;
 };
 
 }  // namespace emps

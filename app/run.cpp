@@ -172,8 +172,13 @@ void finishRun(const Scene& scene, const Simulation& sim, RunResult& res, double
     j["threads"] = threadCount();
     std::vector<NamedArray> arrays;
     sim.finish(j, res.series, arrays);
-    if (writer)
+    if (writer) {
         for (const auto& a : arrays) writer->writeArray(a);
+        std::vector<Vec> sizes;
+        if (scene.rigid)
+            for (const auto& b : scene.rigid->blocks) sizes.push_back(b.size);
+        writer->writeViews(arrays, sizes);
+    }
     j["series"] = res.series;
     if (opt.outDir.empty()) return;
     std::filesystem::create_directories(opt.outDir);

@@ -1,8 +1,9 @@
 """The paper's two pictures of the drop jet, drawn in ParaView from a run.
 
-Fig. 1: the particles of the last frame coloured by their speed (run.xmf).
-Fig. 2: the time-averaged velocity (run.h5 /mean_flow) coloured by its
-magnitude, with streamlines seeded on a vertical line in the plunge pool.
+Fig. 1: the particles of the last frame coloured by their speed.
+Fig. 2: the time-averaged velocity (the mean-flow grid) coloured by its
+magnitude, with streamlines seeded on vertical lines in the plunge pool.
+Both read run.xmf only, as a ParaView user does; blocks are outlined.
 
 Usage: xvfb-run -a -s "-screen 0 1024x768x24" pvpython scripts/paraview_figures.py DIR
 Writes DIR/paraview_fig1_speed.png and, for a run with a mean flow,
@@ -11,11 +12,9 @@ DIR/paraview_fig2_streamlines.png.
 import os
 import sys
 
-import h5py
 import numpy
 from paraview import simple as pv
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 SIZE = [1400, 520]
 
@@ -52,15 +51,48 @@ def save(view, bounds, title, path):
 
 
 def fetched(proxy):
-    """The proxy's output as one VTK data set (the Xdmf3 reader may wrap it in a multiblock)."""
+    """The proxy's output as one VTK data set (a multiblock's first block)."""
     data = pv.servermanager.Fetch(proxy)
     return data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data
 
 
-def figure_1(out):
-    reader = pv.Xdmf3ReaderS(FileName=[os.path.join(out, "run.xmf")])
+# What marks each grid of run.xmf: an array only it has (VTK's Xdmf3 reader
+# leaves the grids' names out of the blocks it makes).
+MARKS = {"particles": ("point", "pressure"), "blocks": ("cell", "fluid_force"), "mean_flow": ("point", "mean_velocity")}
+
+
+def open_run(out):
+    """run.xmf in ParaView's Xdmf3 reader (one block per grid), and a proxy
+    for each grid present: {"particles": ..., "blocks": ..., "mean_flow": ...}."""
+    reader = pv.Xdmf3ReaderT(FileName=[os.path.join(out, "run.xmf")])
     last = reader.TimestepValues[-1] if reader.TimestepValues else 0.0
-    speed = pv.Calculator(Input=reader, ResultArrayName="speed", Function="mag(velocity)")
+    reader.UpdatePipeline(last)
+    data = pv.servermanager.Fetch(reader)
+    found = {}
+    for index in range(data.GetNumberOfBlocks()):
+        block = data.GetBlock(index)
+        if block is None or block.IsA("vtkCompositeDataSet"):
+            continue
+        for grid, (centre, name) in MARKS.items():
+            arrays = block.GetPointData() if centre == "point" else block.GetCellData()
+            if arrays.GetArray(name) is not None:
+                found[grid] = pv.ExtractBlock(Input=reader, Selectors=[f"/Root/Block{index}"])
+    return reader, last, found
+
+
+def outline_blocks(grids, view):
+    """The blocks, if any, as black outlines over the particles."""
+    if "blocks" in grids:
+        shown = pv.Show(grids["blocks"], view)
+        shown.SetRepresentationType("Wireframe")
+        pv.ColorBy(shown, None)
+        shown.AmbientColor = shown.DiffuseColor = [0.0, 0.0, 0.0]
+        shown.LineWidth = 2.0
+
+
+def figure_1(out):
+    reader, last, grids = open_run(out)
+    speed = pv.Calculator(Input=grids["particles"], ResultArrayName="speed", Function="mag(velocity)")
     speed.UpdatePipeline(last)
     view = pv.CreateRenderView()
     view.ViewSize = SIZE
@@ -70,57 +102,35 @@ def figure_1(out):
     shown.PointSize = 3
     grid = fetched(speed)
     colour(shown, "speed", 0.0, numpy.percentile(vtk_to_numpy(grid.GetPointData().GetArray("speed")), 99), "speed (m/s)")
+    outline_blocks(grids, view)
     return save(view, grid.GetBounds(), f"particles at t = {last:.2f} s, coloured by speed",
                 os.path.join(out, "paraview_fig1_speed.png"))
 
 
-def mean_flow_image(out):
-    """The mean-flow grid as image data in the x-z plane (y = 0), cell centres as points."""
-    with h5py.File(os.path.join(out, "run.h5"), "r") as f:
-        if "mean_flow" not in f:
-            return None
-        x0, z0, cell = f["mean_flow/origin_cell"][:]
-        u, w = f["mean_flow/u"][:], f["mean_flow/w"][:]
-    nz, nx = u.shape
-    image = vtkImageData()
-    image.SetDimensions(nx, 1, nz)
-    image.SetOrigin(x0 + 0.5 * cell, 0.0, z0 + 0.5 * cell)
-    image.SetSpacing(cell, 1.0, cell)
-    wet = ~numpy.isnan(u)
-    vectors = numpy.zeros((nx * nz, 3))
-    vectors[:, 0] = numpy.where(wet, u, 0.0).ravel()  # x fastest, as VTK orders the points
-    vectors[:, 2] = numpy.where(wet, w, 0.0).ravel()
-    array = numpy_to_vtk(vectors, deep=1)
-    array.SetName("mean_velocity")
-    image.GetPointData().AddArray(array)
-    speed = numpy_to_vtk(numpy.where(wet, numpy.hypot(u, w), numpy.nan).ravel(), deep=1)
-    speed.SetName("mean_speed")
-    image.GetPointData().AddArray(speed)
-    image.GetPointData().SetActiveVectors("mean_velocity")
-    return image, (x0, z0, cell, nx, nz), numpy.nanpercentile(numpy.hypot(u, w), 99)
-
-
 def figure_2(out):
-    made = mean_flow_image(out)
-    if made is None:
+    reader, last, grids = open_run(out)
+    if "mean_flow" not in grids:
         return None
-    image, (x0, z0, cell, nx, nz), top = made
-    source = pv.TrivialProducer()
-    source.GetClientSideObject().SetOutput(image)
+    source = grids["mean_flow"]
+    source.UpdatePipeline(last)
+    field_data = fetched(source)
+    speed = vtk_to_numpy(field_data.GetPointData().GetArray("mean_speed"))
+    x0, x1, _, _, z0, z1 = field_data.GetBounds()
     view = pv.CreateRenderView()
     view.ViewSize = SIZE
+    view.ViewTime = last
     view.OrientationAxesVisibility = 0
     field = pv.Show(source, view)
     field.SetRepresentationType("Surface")
-    colour(field, "mean_speed", 0.0, top, "mean speed (m/s)")
+    colour(field, "mean_speed", 0.0, numpy.nanpercentile(speed, 99), "mean speed (m/s)")
     pv.GetColorTransferFunction("mean_speed").NanOpacity = 0.0  # no water there
     # Seeds on vertical lines, bed to surface: through the corner eddy below
     # the drop (x = 0.05 m) and the plunge pool (x = 0.15 and 0.4 m).
     for x in (0.05, 0.15, 0.4):
         lines = pv.StreamTracer(Input=source, SeedType="Line")
         lines.Vectors = ["POINTS", "mean_velocity"]
-        lines.SeedType.Point1 = [x, 0.0, z0 + cell]
-        lines.SeedType.Point2 = [x, 0.0, z0 + (nz - 1) * cell]
+        lines.SeedType.Point1 = [x, 0.0, z0]
+        lines.SeedType.Point2 = [x, 0.0, z1]
         lines.SeedType.Resolution = 20
         lines.IntegrationDirection = "BOTH"
         lines.MaximumStreamlineLength = 5.0
@@ -128,7 +138,8 @@ def figure_2(out):
         pv.ColorBy(traced, None)
         traced.AmbientColor = traced.DiffuseColor = [1.0, 1.0, 1.0]
         traced.LineWidth = 1.5
-    return save(view, image.GetBounds(), "time-averaged velocity and streamlines",
+    outline_blocks(grids, view)
+    return save(view, field_data.GetBounds(), "time-averaged velocity and streamlines",
                 os.path.join(out, "paraview_fig2_streamlines.png"))
 
 

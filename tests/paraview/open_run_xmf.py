@@ -2,8 +2,10 @@
 ParaView.OpensRunXmf) and checks what the default views need: every frame
 a time step, one vertex cell per particle, the particle fields as point
 arrays, the points at (x, 0, z) with z up, velocity with 3 components (for
-Glyph), the ids as global ids. Renders the last frame coloured by pressure
-to DIR/paraview.png.
+Glyph), the ids as global ids; the blocks as one quadrilateral each where
+their series puts them, with the fluid force on them; the mean-flow grid
+with its velocity. Renders the last frame coloured by pressure, blocks
+outlined, to DIR/paraview.png.
 
 Usage: pvpython open_run_xmf.py DIR   (DIR holds run.xmf and run.h5)
 """
@@ -12,7 +14,10 @@ import sys
 
 import h5py
 import numpy
-from paraview.simple import ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, Render, SaveScreenshot, Show, Xdmf3ReaderS, servermanager
+from paraview import simple as pv
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from paraview_figures import face_xz, fetched, open_run, outline_blocks  # noqa: E402
 
 out = os.path.abspath(sys.argv[1])
 with h5py.File(os.path.join(out, "run.h5"), "r") as f:
@@ -22,14 +27,16 @@ with h5py.File(os.path.join(out, "run.h5"), "r") as f:
     position = last["position"][:]
     pressure = last["pressure"][:]
     fields = [k for k in last.keys() if k not in ("position", "index") and not k.endswith("_xyz")]
-reader = Xdmf3ReaderS(FileName=[os.path.join(out, "run.xmf")])
+    series = [f["blocks"][b]["series"][:] for b in sorted(f["blocks"].keys(), key=int)] if "blocks" in f else []
+    mean = {k: f["mean_flow"][k][:] for k in ("u", "w", "origin_cell")} if "mean_flow" in f else None
+reader, t_last, grids = open_run(out)
 times = list(reader.TimestepValues)
 failures = []
 if len(times) != len(frames):
     failures.append(f"{len(times)} time steps for {len(frames)} frames")
-reader.UpdatePipeline(times[-1])
-data = servermanager.Fetch(reader)
-grid = data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data
+grid = fetched(grids["particles"]) if "particles" in grids else None
+if grid is None:
+    sys.exit("FAILED: no particle grid in run.xmf")
 if grid.GetNumberOfPoints() != count:
     failures.append(f"{grid.GetNumberOfPoints()} points for {count} particles")
 if grid.GetNumberOfCells() != count:
@@ -46,29 +53,61 @@ if missing:
 velocity = grid.GetPointData().GetArray("velocity")
 if velocity is None or velocity.GetNumberOfComponents() != 3:
     failures.append("velocity is not a 3-component vector")
-points = [grid.GetPoint(i) for i in range(0, count, max(1, count // 50))]
-expected = [(position[i][0], 0.0, position[i][-1]) for i in range(0, count, max(1, count // 50))]
+every = max(1, count // 50)
+points = [grid.GetPoint(i) for i in range(0, count, every)]
+expected = [(position[i][0], 0.0, position[i][-1]) for i in range(0, count, every)]
 if any(max(abs(a - b) for a, b in zip(p, q)) > 1e-6 for p, q in zip(points, expected)):  # single precision
     failures.append(f"points are not (x, 0, z): {points[:2]} against {expected[:2]}")
-view = GetActiveViewOrCreate("RenderView")
+summary = [f"{len(times)} time steps, {grid.GetNumberOfPoints()} points, {grid.GetNumberOfCells()} cells"]
+
+# The blocks at the last time: a quadrilateral each, centred on the series'
+# x and z, with the series' fluid force (single precision).
+if series:
+    blocks = fetched(grids["blocks"]) if "blocks" in grids else None
+    if blocks is None or blocks.GetNumberOfCells() != len(series):
+        failures.append(f"{0 if blocks is None else blocks.GetNumberOfCells()} block cells for {len(series)} blocks")
+    else:
+        force = blocks.GetCellData().GetArray("fluid_force")
+        for b, s in enumerate(series):
+            cell = blocks.GetCell(b)
+            corners = numpy.array([blocks.GetPoint(cell.GetPointId(k)) for k in range(cell.GetNumberOfPoints())])
+            row = s[-1]
+            if cell.GetNumberOfPoints() != 4 or numpy.abs(corners.mean(axis=0) - [row[1], 0.0, row[2]]).max() > 1e-5:
+                failures.append(f"block {b}: outline centred at {corners.mean(axis=0)}, series says ({row[1]}, {row[2]})")
+            if numpy.abs(numpy.array(force.GetTuple3(b)) - [row[7], 0.0, row[8]]).max() > 1e-4 * (1 + abs(row[7]) + abs(row[8])):
+                failures.append(f"block {b}: fluid_force {force.GetTuple3(b)}, series says ({row[7]}, {row[8]})")
+        summary.append(f"{blocks.GetNumberOfCells()} block outlines")
+# The mean-flow grid: every cell's centre a point, (u, 0, w) where wet.
+if mean is not None:
+    field = fetched(grids["mean_flow"]) if "mean_flow" in grids else None
+    nz, nx = mean["u"].shape
+    if field is None or field.GetNumberOfPoints() != nx * nz:
+        failures.append(f"mean-flow grid: {0 if field is None else field.GetNumberOfPoints()} points for {nx} x {nz} cells")
+    else:
+        v = numpy.array([field.GetPointData().GetArray("mean_velocity").GetTuple3(k) for k in range(nx * nz)])
+        wet = ~numpy.isnan(mean["u"].ravel())
+        x0, z0, cell = mean["origin_cell"]
+        first = numpy.array(field.GetPoint(0))
+        if numpy.abs(first - [x0 + 0.5 * cell, 0.0, z0 + 0.5 * cell]).max() > 1e-6:
+            failures.append(f"mean-flow grid starts at {first}, not at the first cell's centre")
+        if not wet.any() or numpy.abs(v[wet, 0] - mean["u"].ravel()[wet]).max() > 1e-6 or \
+                numpy.abs(v[wet, 2] - mean["w"].ravel()[wet]).max() > 1e-6:
+            failures.append("mean_velocity is not (u, 0, w) of run.h5's mean flow")
+        summary.append(f"mean-flow grid {nx} x {nz}")
+
+view = pv.GetActiveViewOrCreate("RenderView")
 view.ViewSize = [1000, 500]
-view.ViewTime = times[-1]
-shown = Show(reader, view)
-ColorBy(shown, ("POINTS", "pressure"))
+view.ViewTime = t_last
+shown = pv.Show(grids["particles"], view)
+pv.ColorBy(shown, ("POINTS", "pressure"))
 # The colour range from percentiles: one spike on a wall would set it otherwise.
 low, high = numpy.percentile(pressure, [1, 99])
-GetColorTransferFunction("pressure").RescaleTransferFunction(float(low), float(max(high, low + 1.0)))
-# The particles lie in the x-z plane: look along +y with z up (ParaView's
-# "-Y" camera button does the same in the GUI).
-bounds = grid.GetBounds()
-centre = [(bounds[0] + bounds[1]) / 2, 0.0, (bounds[4] + bounds[5]) / 2]
-view.CameraFocalPoint = centre
-view.CameraPosition = [centre[0], -10.0, centre[2]]
-view.CameraViewUp = [0.0, 0.0, 1.0]
-view.ResetCamera()
-Render(view)
-SaveScreenshot(os.path.join(out, "paraview.png"), view)
-print(f"{len(times)} time steps, {grid.GetNumberOfPoints()} points, {grid.GetNumberOfCells()} cells, arrays {sorted(arrays)}")
+pv.GetColorTransferFunction("pressure").RescaleTransferFunction(float(low), float(max(high, low + 1.0)))
+outline_blocks(grids, view)
+face_xz(view, grid.GetBounds())
+pv.Render(view)
+pv.SaveScreenshot(os.path.join(out, "paraview.png"), view)
+print(", ".join(summary) + f"; arrays {sorted(arrays)}")
 if failures:
     print("FAILED: " + "; ".join(failures))
     sys.exit(1)

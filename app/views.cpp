@@ -1,0 +1,98 @@
+// The end-of-run arrays in forms ParaView draws beside the particles: the
+// mean-flow grid as a structured grid of (u, 0, w) vectors, and the blocks
+// as quadrilaterals at every sample of their series (README, "Output").
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <numeric>
+
+#include "app/h5.hpp"
+#include "app/output.hpp"
+#include "diagnostics/blocks.hpp"
+
+namespace emps {
+
+namespace {
+void writeFloats(hid_t file, const std::string& path, const std::vector<float>& v, hsize_t cols, const char* units) {
+    h5::write(file, path.c_str(), H5T_NATIVE_FLOAT, v.data(), v.size() / cols, cols);
+    h5::attrOnDataset(file, path.c_str(), "units", units);
+}
+void group(hid_t file, const char* path) {
+    const hid_t g = H5Gcreate2(file, path, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) throw std::runtime_error(fmt::format("HDF5: cannot create group {}", path));
+    H5Gclose(g);
+}
+}  // namespace
+
+void FrameWriter::writeViews(const std::vector<NamedArray>& arrays, const std::vector<Vec>& blockSizes) {
+    std::map<std::string, const NamedArray*> byPath;
+    for (const auto& a : arrays) byPath[a.path] = &a;
+    if (byPath.count("mean_flow/u") && byPath.count("mean_flow/w") && byPath.count("mean_flow/origin_cell"))
+        writeMeanFlowView(*byPath["mean_flow/u"], *byPath["mean_flow/w"], byPath["mean_flow/origin_cell"]->data);
+    std::vector<const NamedArray*> series;
+    for (std::size_t b = 0; b < blockSizes.size(); ++b) {
+        auto it = byPath.find(fmt::format("blocks/{}/series", b));
+        // Blocks are sampled together; a series missing or of another length has no common frames.
+        if (it == byPath.end() || (b > 0 && it->second->rows != series[0]->rows)) break;
+        series.push_back(it->second);
+    }
+    if (!series.empty() && series.size() == blockSizes.size()) writeBlockViews(series, blockSizes);
+    h5::check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+    writeXdmf();
+}
+
+void FrameWriter::writeMeanFlowView(const NamedArray& u, const NamedArray& w, const std::vector<double>& oc) {
+    const std::size_t nz = u.rows, nx = u.cols;
+    std::vector<float> points(3 * nx * nz), velocity(3 * nx * nz), speed(nx * nz);
+    // The cells' centres, x fastest (VTK's order). A dry cell has no velocity:
+    // zero for the stream tracer, which NaN would stop, and NaN speed, so a
+    // view can leave it blank.
+    for (std::size_t r = 0; r < nz; ++r)
+        for (std::size_t c = 0; c < nx; ++c) {
+            const std::size_t k = r * nx + c;
+            const bool wet = !std::isnan(u.data[k]) && !std::isnan(w.data[k]);
+            points[3 * k] = static_cast<float>(oc[0] + (c + 0.5) * oc[2]);
+            points[3 * k + 2] = static_cast<float>(oc[1] + (r + 0.5) * oc[2]);
+            velocity[3 * k] = wet ? static_cast<float>(u.data[k]) : 0.0f;
+            velocity[3 * k + 2] = wet ? static_cast<float>(w.data[k]) : 0.0f;
+            speed[k] = wet ? static_cast<float>(std::hypot(u.data[k], w.data[k])) : NAN;
+        }
+    writeFloats(file_, "mean_flow/points_xyz", points, 3, "m");
+    writeFloats(file_, "mean_flow/velocity_xyz", velocity, 3, "m/s");
+    writeFloats(file_, "mean_flow/speed", speed, 1, "m/s");
+    meanFlow_ = {nz, nx};
+}
+
+void FrameWriter::writeBlockViews(const std::vector<const NamedArray*>& series, const std::vector<Vec>& blockSizes) {
+    const std::size_t nb = series.size(), samples = series[0]->rows, cols = kBlockSeriesColumns;
+    std::vector<std::int32_t> quads(4 * nb), ids(nb);
+    std::iota(quads.begin(), quads.end(), 0);
+    std::iota(ids.begin(), ids.end(), 0);
+    group(file_, "block_outlines");
+    group(file_, "block_outlines/corners");
+    group(file_, "block_outlines/force");
+    h5::writeField(file_, "block_outlines/quads", quads);
+    h5::writeField(file_, "block_outlines/id", ids);
+    blockTimes_.clear();
+    blockCount_ = nb;
+    for (std::size_t k = 0; k < samples; ++k) {
+        std::vector<float> corners(12 * nb), force(3 * nb);
+        for (std::size_t b = 0; b < nb; ++b) {
+            const double* row = series[b]->data.data() + k * cols;  // t, x, z, angle, ..., fx, fz
+            const double c = std::cos(row[3]), s = std::sin(row[3]);
+            const double hx = 0.5 * blockSizes[b][0], hz = 0.5 * blockSizes[b][kUp];
+            const double dx[4] = {-hx, hx, hx, -hx}, dz[4] = {-hz, -hz, hz, hz};
+            for (int q = 0; q < 4; ++q) {
+                corners[12 * b + 3 * q] = static_cast<float>(row[1] + c * dx[q] - s * dz[q]);
+                corners[12 * b + 3 * q + 2] = static_cast<float>(row[2] + s * dx[q] + c * dz[q]);
+            }
+            force[3 * b] = static_cast<float>(row[7]);
+            force[3 * b + 2] = static_cast<float>(row[8]);
+        }
+        writeFloats(file_, fmt::format("block_outlines/corners/{:06d}", k), corners, 3, "m");
+        writeFloats(file_, fmt::format("block_outlines/force/{:06d}", k), force, 3, "N/m");
+        blockTimes_.push_back(series[0]->data[k * cols]);
+    }
+}
+
+}  // namespace emps
