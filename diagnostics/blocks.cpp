@@ -79,6 +79,7 @@ nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, double 
                         {"size", {spec.size[0], spec.size[kUp]}},
                         {"density", spec.density},
                         {"mass", spec.density * spec.size.prod()},
+                        {"friction", spec.friction},
                         {"final_fluid_force", {last.force[0], last.force[kUp]}}});
         // A block that stays: the averaging window. One that moves: from its
         // release up to its first motion, the flow that moved it.

@@ -104,24 +104,73 @@ def dam_break(out, s, h5):
     fig.savefig(os.path.join(out, "front.png"), dpi=120)
 
 
-def blocks(out, s, h5):
-    """Block trajectories and the fluid force on each block against time."""
-    if "blocks" not in h5:
+def running_mean(t, v, seconds=0.5):
+    """The centred mean of v over `seconds` (NaN samples left out)."""
+    n = max(1, int(round(seconds / max(np.median(np.diff(t)), 1e-12)))) if len(t) > 1 else 1
+    kernel = np.ones(n)
+    good = ~np.isnan(v)
+    total = np.convolve(np.where(good, v, 0.0), kernel, "same")
+    count = np.convolve(good.astype(float), kernel, "same")
+    return np.where(count > 0, total / np.maximum(count, 1), np.nan)
+
+
+def blocks(out, s, h5, most=6):
+    """The blocks that moved most (up to `most`): path in x-z, displacement,
+    rotation, and the fluid's forces (0.5 s running means over the raw
+    samples) against what holds the block: its weight m g, the buoyancy
+    rho g V, and the friction capacity mu (m g - Fz)."""
+    if "blocks" not in h5 or not s.get("blocks"):
         return
-    fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
-    for name in sorted(h5["blocks"].keys(), key=int):
-        a = h5["blocks"][name]["series"][:]
-        t = a[:, 0]
-        ax1.plot(t, 1000 * np.hypot(a[:, 1] - a[0, 1], a[:, 2] - a[0, 2]), label=f"block {name}")
-        ax2.plot(t, np.degrees(a[:, 3] - a[0, 3]))
-        ax3.plot(t, a[:, 8], label=f"block {name} Fz")
-        ax3.plot(t, a[:, 7], "--", color=ax3.lines[-1].get_color(), lw=0.8)
-    ax1.set_ylabel("displacement (mm)")
-    ax2.set_ylabel("rotation (deg)")
-    ax3.set_ylabel("fluid force (N/m)\nsolid Fz, dashed Fx")
-    ax3.set_xlabel("t (s)")
-    ax1.legend(fontsize=7, ncol=3)
-    ax1.set_title("Blocks")
+    g = float(np.linalg.norm(h5.attrs["gravity"])) if "gravity" in h5.attrs else 9.81
+    rho = float(h5.attrs["fluid.density"][0]) if "fluid.density" in h5.attrs else 1000.0
+    listed = sorted(s["blocks"], key=lambda b: -b["max_displacement"])[:most]
+    fig = plt.figure(figsize=(11, 8))
+    grid = fig.add_gridspec(4, 2, width_ratios=[1.5, 1])
+    ax_d, ax_r, ax_x, ax_z = (fig.add_subplot(grid[k, 0]) for k in range(4))
+    ax_path = fig.add_subplot(grid[:, 1])
+    for b in sorted(listed, key=lambda b: b["id"]):
+        a = h5["blocks"][str(b["id"])]["series"][:]
+        t, fx, fz = a[:, 0], a[:, 7], a[:, 8]
+        dx, dz = 1000 * (a[:, 1] - a[0, 1]), 1000 * (a[:, 2] - a[0, 2])
+        line, = ax_d.plot(t, np.hypot(dx, dz), lw=1, label=f"block {b['id']} (x0 = {100 * b['initial'][0]:.1f} cm)")
+        colour = line.get_color()
+        ax_path.plot(dx, dz, color=colour, lw=1)
+        ax_path.plot(dx[-1:], dz[-1:], "o", color=colour, ms=4)
+        ax_r.plot(t, np.degrees(a[:, 3] - a[0, 3]), color=colour, lw=1)
+        ax_x.plot(t, fx, color=colour, lw=0.4, alpha=0.3)
+        ax_x.plot(t, running_mean(t, fx), color=colour, lw=1.3)
+        weight = b["mass"] * g
+        mu = b.get("friction", h5.attrs.get(f"blocks.{b['id']}.friction", [np.nan])[0])  # summaries before 'friction'
+        capacity = mu * np.maximum(weight - fz, 0.0)
+        ax_x.plot(t, running_mean(t, capacity), color=colour, lw=1, ls="--")
+        ax_z.plot(t, fz, color=colour, lw=0.4, alpha=0.3)
+        ax_z.plot(t, running_mean(t, fz), color=colour, lw=1.3)
+        ax_z.axhline(weight, color=colour, ls=":", lw=1)
+        ax_z.axhline(rho * g * b["size"][0] * b["size"][1], color=colour, ls="-.", lw=0.8)
+    threshold = 1000 * float(h5.attrs["rigid.motion_threshold"][0]) if "rigid.motion_threshold" in h5.attrs else 1.0
+    ax_d.axhline(threshold, color="k", ls=":", lw=0.8, label="first-motion threshold")
+    ax_d.set_ylim(0, max(ax_d.get_ylim()[1], 2 * threshold))
+    ax_d.set_ylabel("displacement (mm)")
+    ax_d.legend(fontsize=7)
+    ax_d.set_title(f"{len(listed)} of {len(s['blocks'])} blocks, those that moved most", fontsize=9)
+    ax_r.set_ylabel("rotation (deg)")
+    lo, hi = ax_r.get_ylim()
+    ax_r.set_ylim(min(lo, -1.0), max(hi, 1.0))  # round-off rotations are not a signal
+    ax_x.set_ylabel("Fx (N/m)")
+    ax_x.set_title("fluid force: 0.5 s running mean over raw samples; dashed: friction capacity mu (m g - Fz)", fontsize=8)
+    ax_z.set_ylabel("Fz (N/m)")
+    ax_z.set_title("dotted: weight m g; dash-dot: buoyancy rho g V", fontsize=8)
+    ax_z.set_xlabel("t (s)")
+    for ax in (ax_d, ax_r, ax_x):
+        ax.sharex(ax_z)
+    ax_path.set_xlabel("x - x0 (mm)")
+    ax_path.set_ylabel("z - z0 (mm)")
+    ax_path.set_title("path of the centre (dot: end)", fontsize=9)
+    (x0, x1), (z0, z1) = ax_path.get_xlim(), ax_path.get_ylim()  # at least the threshold around the start
+    ax_path.set_xlim(min(x0, -threshold), max(x1, threshold))
+    ax_path.set_ylim(min(z0, -threshold), max(z1, threshold))
+    ax_path.set_aspect("equal", adjustable="datalim")
+    ax_path.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "blocks.png"), dpi=120)
     plt.close(fig)
