@@ -35,19 +35,27 @@ def last_frames(h5, fraction):
     return [h5["frames"][n] for n in names[int(len(names) * (1 - fraction)):]]
 
 
-def snapshot(ax, frame, title):
-    """Water coloured by pressure; walls, blocks and the inflow buffer in colours of their own."""
-    pos, kind, p = frame["position"][:], frame["kind"][:], frame["pressure"][:]
-    for k, colour, name in ((WALL, "0.45", "wall"), (DUMMY, "0.8", "dummy"), (BLOCK, "tab:brown", "block"),
-                            (INFLOW, "tab:cyan", "inflow buffer")):
+SOLIDS = ((WALL, "0.45", "wall"), (DUMMY, "0.8", "dummy"), (BLOCK, "tab:brown", "block"), (INFLOW, "tab:cyan", "inflow buffer"))
+
+
+def draw_frame(ax, frame, values, lo, hi, size=1):
+    """One frame: walls, blocks and the inflow buffer in colours of their own,
+    the water coloured by `values` (one per particle) from lo to hi."""
+    pos, kind = frame["position"][:], frame["kind"][:]
+    for k, colour, name in SOLIDS:
         m = kind == k
         if m.any():
-            ax.scatter(pos[m, 0], pos[m, 1], s=1, c=colour, label=name)
+            ax.scatter(pos[m, 0], pos[m, 1], s=size, c=colour, label=name)
     water = kind == FLUID
-    # The colour range from the 1st to the 99th percentile: one spike of a
-    # weakly compressible impact would otherwise leave the field dark.
+    return ax.scatter(pos[water, 0], pos[water, 1], s=size, c=values[water], cmap="viridis", vmin=lo, vmax=max(hi, lo + 1e-9))
+
+
+def snapshot(ax, frame, title):
+    """Water coloured by pressure over the 1st to the 99th percentile: one
+    spike of a weakly compressible impact would otherwise leave the field dark."""
+    p, water = frame["pressure"][:], frame["kind"][:] == FLUID
     lo, hi = (np.percentile(p[water], [1, 99]) if water.any() else (0.0, 1.0))
-    sc = ax.scatter(pos[water, 0], pos[water, 1], s=1, c=p[water], cmap="viridis", vmin=lo, vmax=max(hi, lo + 1e-9))
+    sc = draw_frame(ax, frame, p, lo, hi)
     plt.colorbar(sc, ax=ax, label="pressure (Pa), 1st-99th percentile", extend="both", shrink=0.6)
     ax.legend(fontsize=7, markerscale=6, loc="upper right")
     ax.set_aspect("equal")

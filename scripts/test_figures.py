@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""The figure scripts on a real run (ctest: Figures.PlotsAndAnimationOfARun):
+a short drop jet with a block held on the bed, then plot_run.py and
+animate.py; every figure written, the film one picture a frame."""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+from PIL import Image
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CASE = os.path.join(HERE, "..", "cases", "drop_jet_held_block.toml")
+
+
+class Figures(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp(prefix="emps_figures_")
+        subprocess.run([os.environ["EMPS_CLI"], "run", CASE, "--quiet", "--end-time", "0.5", "--set",
+                        "diagnostics.average_window=0.3", "--out", cls.dir], check=True, stdout=subprocess.DEVNULL)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_plot_run_draws_every_figure_of_the_scene(self):
+        subprocess.run([sys.executable, os.path.join(HERE, "plot_run.py"), self.dir], check=True, stdout=subprocess.DEVNULL)
+        for name in ("snapshot.png", "blocks.png", "blocks_overview.png", "surface_profile.png", "velocity_vectors.png",
+                     "discharge.png"):
+            self.assertGreater(os.path.getsize(os.path.join(self.dir, name)), 10000, name)
+
+    def test_animation_has_a_picture_for_every_frame(self):
+        out = os.path.join(self.dir, "film.gif")
+        subprocess.run([sys.executable, os.path.join(HERE, "animate.py"), self.dir, "--out", out], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        with h5py.File(os.path.join(self.dir, "run.h5"), "r") as f:
+            frames = len(f["frames"])
+        with Image.open(out) as film:
+            self.assertEqual(film.n_frames, frames)
+
+    def test_animate_refuses_what_it_cannot_do_with_exit_2(self):
+        missing = subprocess.run([sys.executable, os.path.join(HERE, "animate.py"), os.path.join(self.dir, "nothing")],
+                                 capture_output=True, text=True)
+        self.assertEqual(missing.returncode, 2)
+        self.assertIn("no run.h5", missing.stderr)
+        if not shutil.which("ffmpeg"):
+            mp4 = subprocess.run([sys.executable, os.path.join(HERE, "animate.py"), self.dir, "--out",
+                                  os.path.join(self.dir, "film.mp4")], capture_output=True, text=True)
+            self.assertEqual(mp4.returncode, 2)
+            self.assertIn("ffmpeg", mp4.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
