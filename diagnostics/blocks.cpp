@@ -33,7 +33,8 @@ void addIndicators(nlohmann::json& j, const BlockSpec& spec, const std::vector<B
         }
     const double delta = spec.density / rho - 1.0, D = spec.size.minCoeff(), U = approach.mean();
     const double q = 0.5 * rho * U * U;
-    j["indicator_window"] = {t0, t1};
+    // A block released after the run's end has no window.
+    j["indicator_window"] = t0 <= t1 ? nlohmann::json{t0, t1} : nlohmann::json(nullptr);
     j["relative_density"] = delta;
     j["approach_velocity"] = numberOrNull(U);
     j["top_velocity"] = numberOrNull(top.mean());

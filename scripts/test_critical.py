@@ -48,9 +48,6 @@ class Search(unittest.TestCase):
         self.assertIsNotNone(bracket)
 
 
-if __name__ == "__main__":
-    unittest.main()
-
 
 @unittest.skipUnless(os.environ.get("EMPS_CLI"), "needs EMPS_CLI, the solver's command line (ctest sets it)")
 class CoarseStudy(unittest.TestCase):
@@ -79,3 +76,59 @@ class CoarseStudy(unittest.TestCase):
             self.assertGreater(r["last_without_motion"]["value"], r["first_with_motion"]["value"])
         finally:
             shutil.rmtree(top, ignore_errors=True)
+
+
+@unittest.skipUnless(os.environ.get("EMPS_CLI"), "needs EMPS_CLI, the solver's command line (ctest sets it)")
+class KnownThreshold(unittest.TestCase):
+    """The finder on a scene whose threshold follows from friction:
+    cases/block_gate.toml, a block holding back still water of depth H,
+    its friction coefficient varied from 0.2 to 0.4 (about a minute on 2
+    cores). The block must start to slide where mu m g falls below the
+    water's push; the push itself is checked against rho g H^2 / 2."""
+
+    def test_finds_the_friction_coefficient_at_which_the_gate_slides(self):
+        import json
+        import shutil
+        import tempfile
+        import tomllib
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        case = os.path.join(root, "cases", "block_gate.toml")
+        with open(case, "rb") as f:
+            c = tomllib.load(f)
+        rho, g, H, d = c["fluid"]["density"], 9.81, c["column"]["height"], c["particles"]["spacing"]
+        block = c["blocks"][0]
+        weight = block["density"] * block["size"][0] * block["size"][1] * g
+        tolerance = 0.02
+        top = tempfile.mkdtemp(prefix="emps_gate_")
+        try:
+            rc = critical.main([os.environ["EMPS_CLI"], case, "--vary", "blocks.0.friction", "--from", "0.2", "--to", "0.4",
+                                "--tolerance", str(tolerance), "--out", top])
+            self.assertEqual(rc, 0)
+            with open(os.path.join(top, "critical.json")) as f:
+                r = json.load(f)
+            self.assertTrue(r["monotone"])
+            lo, hi = r["bracket"]
+            self.assertLessEqual(hi - lo, tolerance * r["critical_value"])
+            # Slippery gates go, rough ones stay.
+            self.assertGreater(r["last_without_motion"]["value"], r["first_with_motion"]["value"])
+            # The push on the gate where friction holds it (mu = 0.4, its
+            # mean over the last half of the run), against hydrostatics. The
+            # water's pressure vanishes at its top layer of particles, whose
+            # centres lie d/2 below the surface: the push lies between
+            # rho g (H - d/2)^2 / 2 (zero at the top layer) and rho g H^2 / 2
+            # (zero at the surface), 5% apart at d = H/20.
+            with open(os.path.join(top, "blocks.0.friction=0.4", "summary.json")) as f:
+                push = json.load(f)["blocks"][0]["mean_drag"]
+            self.assertGreaterEqual(push, 0.5 * rho * g * (H - 0.5 * d) ** 2)
+            self.assertLessEqual(push, 0.5 * rho * g * H ** 2)
+            # Coulomb: the threshold is the push over the weight, found within the tolerance.
+            expected = push / weight
+            self.assertLessEqual(abs(r["critical_value"] - expected), tolerance * expected,
+                                 f"critical {r['critical_value']:.4f}, bracket {r['bracket']}, push / weight {expected:.4f} "
+                                 f"(rho g H^2 / 2 / weight: {0.5 * rho * g * H * H / weight:.4f})")
+        finally:
+            shutil.rmtree(top, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -64,6 +64,12 @@ add_test(NAME Figures.PlotsAndAnimationOfARun COMMAND /usr/bin/python3 -m unitte
 set_tests_properties(Figures.PlotsAndAnimationOfARun PROPERTIES LABELS unit TIMEOUT 600
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;EMPS_CLI=$<TARGET_FILE:emps_cli>")
 
+# The finder on a scene whose threshold follows from friction (about a minute).
+add_test(NAME Critical.GateSlidesWhereFrictionGivesWay COMMAND /usr/bin/python3 -m unittest -v test_critical.KnownThreshold
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
+set_tests_properties(Critical.GateSlidesWhereFrictionGivesWay PROPERTIES LABELS validation TIMEOUT 1800
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;EMPS_CLI=$<TARGET_FILE:emps_cli>")
+
 # The run's XDMF index opened in ParaView, as users open it (pvpython under a
 # virtual display; ./emps test installs paraview, python3-paraview and xvfb).
 find_program(PVPYTHON pvpython)
