@@ -14,8 +14,7 @@ std::string checkpointPath(const std::string& dir) { return dir + "/checkpoint.h
 void writeCheckpoint(const std::string& dir, const Checkpoint& c) {
     std::filesystem::create_directories(dir);
     const std::string path = checkpointPath(dir), tmp = path + ".tmp";
-    const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (f < 0) throw std::runtime_error("cannot create " + tmp);
+    h5::Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "creating " + tmp);
     const auto& s = c.sim;
     const auto& p = s.particles;
     forEachField(p, [&](FieldInfo info, const auto& field) { h5::writeField(f, info.name, field); });
@@ -29,7 +28,7 @@ void writeCheckpoint(const std::string& dir, const Checkpoint& c) {
     // CBOR keeps every double exactly, infinities and NaN included.
     const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(head);
     h5::writeField(f, "state_cbor", bytes);
-    h5::check(H5Fclose(f), "close");
+    f.close("closing the checkpoint");
     std::filesystem::rename(tmp, path);
 }
 
@@ -37,8 +36,9 @@ Checkpoint readCheckpoint(const std::string& dir) {
     const std::string path = checkpointPath(dir);
     if (!std::filesystem::exists(path))
         throw CaseError("--resume: no checkpoint in " + dir + " (expected " + path + ")");
-    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) throw CaseError("--resume: cannot open " + path);
+    const hid_t opened = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (opened < 0) throw CaseError("--resume: cannot open " + path);
+    const h5::Handle f(opened, H5Fclose, "opening " + path);
     Checkpoint c;
     try {
         auto& s = c.sim;
@@ -54,15 +54,12 @@ Checkpoint readCheckpoint(const std::string& dir) {
         p.nextId = head.at("next_id").get<std::int64_t>();
         c.run = std::move(head);  // the run's keys, beside the simulation's that were read above
         std::vector<double> t(1);
-        const hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
+        const h5::Handle a(H5Aopen(f, "time", H5P_DEFAULT), H5Aclose, "opening attribute time");
         h5::check(H5Aread(a, H5T_NATIVE_DOUBLE, t.data()), "time");
-        H5Aclose(a);
         s.time = t[0];
     } catch (const std::exception& e) {
-        H5Fclose(f);
         throw CaseError("--resume: " + path + " is unreadable: " + e.what());
     }
-    H5Fclose(f);
     return c;
 }
 

@@ -27,8 +27,33 @@ constexpr hsize_t valuesPer() {
 static_assert(sizeof(Kind) == 1, "kind is stored as uint8");
 
 void check(herr_t status, const char* what);
-// A rows x cols dataset (1-D when cols == 1) at name below loc.
-void write(hid_t loc, const char* name, hid_t type, const void* data, hsize_t rows, hsize_t cols);
+
+// An HDF5 identifier that closes itself, also when an error throws between
+// its opening and its end: a failed write leaks no handle and leaves no file open.
+class Handle {
+public:
+    // Throws naming `what` when id is invalid (HDF5 returns a negative id on failure).
+    Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what);
+    ~Handle() {
+        if (id_ >= 0) close_(id_);
+    }
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    operator hid_t() const { return id_; }
+    // Closes now and reports a failure (a file's close is its last write).
+    void close(const char* what);
+
+private:
+    hid_t id_;
+    herr_t (*close_)(hid_t);
+};
+
+// A rows x cols dataset (1-D when cols == 1) at name below loc; with
+// intermediateGroups the groups on its path are created as needed.
+void write(hid_t loc, const char* name, hid_t type, const void* data, hsize_t rows, hsize_t cols,
+           bool intermediateGroups = false);
+// A new group at path below loc.
+void group(hid_t loc, const std::string& path);
 // Reads a whole dataset into out, which is resized to hold it; T must match type.
 template <class T>
 void read(hid_t loc, const char* name, hid_t type, std::vector<T>& out, std::size_t valuesPerElement = 1);

@@ -64,20 +64,22 @@ void writeSpatial(hid_t group, const std::string& name, const std::vector<Vec>& 
 }
 }  // namespace
 
+namespace {
+hid_t createRunFile(const std::string& dir) {
+    std::filesystem::create_directories(dir);
+    return H5Fcreate((dir + "/run.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+}
+}  // namespace
+
 FrameWriter::FrameWriter(const std::string& dir, const toml::table& resolvedCase,
                          const std::vector<std::pair<std::string, std::string>>& provenance)
-    : dir_(dir) {
-    std::filesystem::create_directories(dir);
-    const std::string path = dir + "/run.h5";
-    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file_ < 0) throw std::runtime_error("cannot create " + path);
+    : dir_(dir), file_(createRunFile(dir), H5Fclose, "creating " + dir + "/run.h5") {
     caseAttributes(file_, resolvedCase, "");
     std::ostringstream text;
     text << resolvedCase;
     attrString(file_, "case_toml", text.str());
     for (const auto& [name, value] : provenance) attrString(file_, name, value);
-    const hid_t g = H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Gclose(g);
+    h5::group(file_, "frames");
 }
 
 namespace {
@@ -93,28 +95,25 @@ std::vector<std::string> linkNames(hid_t group) {
 }
 }  // namespace
 
-FrameWriter::FrameWriter(const std::string& dir, const FrameLog& log) : dir_(dir), log_(log) {
-    const std::string path = dir + "/run.h5";
-    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    if (file_ < 0) throw std::runtime_error("cannot reopen " + path + " to continue it");
+FrameWriter::FrameWriter(const std::string& dir, const FrameLog& log)
+    : dir_(dir),
+      file_(H5Fopen((dir + "/run.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose,
+            "reopening " + dir + "/run.h5 to continue it"),
+      log_(log) {
     for (const auto& name : linkNames(file_))
         if (name != "frames") check(H5Ldelete(file_, name.c_str(), H5P_DEFAULT), "delete");
-    const hid_t g = H5Gopen2(file_, "frames", H5P_DEFAULT);
+    const h5::Handle g(H5Gopen2(file_, "frames", H5P_DEFAULT), H5Gclose, "opening /frames");
     for (const auto& name : linkNames(g))
         if (std::stoul(name) >= log_.times.size()) check(H5Ldelete(g, name.c_str(), H5P_DEFAULT), "delete");
-    H5Gclose(g);
     check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
     writeXdmf();
 }
 
-FrameWriter::~FrameWriter() {
-    if (file_ >= 0) H5Fclose(file_);
-}
+FrameWriter::~FrameWriter() = default;
 
 void FrameWriter::write(const Particles& p, double time, long step) {
     const std::string name = fmt::format("frames/{:06d}", frames());
-    const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
+    const h5::Handle g(H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "creating group " + name);
     const hsize_t n = p.size();
     forEachField(p, [&](FieldInfo info, const auto& field) {
         if (!info.inFrames) return;
@@ -131,7 +130,6 @@ void FrameWriter::write(const Particles& p, double time, long step) {
     h5::writeField(g, "index", index);
     attrDoubles(g, "time", {time});
     attrDoubles(g, "step", {static_cast<double>(step)});
-    H5Gclose(g);
     // Flushed at every frame so that a crash later loses nothing written.
     check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
     log_.times.push_back(time);
@@ -140,18 +138,9 @@ void FrameWriter::write(const Particles& p, double time, long step) {
 }
 
 void FrameWriter::writeArray(const NamedArray& a) {
-    const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-    H5Pset_create_intermediate_group(lcpl, 1);
-    const hsize_t dims[2] = {a.rows, a.cols};
-    const hid_t space = H5Screate_simple(a.cols > 1 ? 2 : 1, dims, nullptr);
-    const hid_t set = H5Dcreate2(file_, a.path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
-    if (set < 0) throw std::runtime_error("HDF5: cannot create " + a.path);
-    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), a.path.c_str());
-    if (!a.columns.empty()) attrString(set, "columns", a.columns);
-    if (!a.units.empty()) attrString(set, "units", a.units);
-    H5Dclose(set);
-    H5Sclose(space);
-    H5Pclose(lcpl);
+    h5::write(file_, a.path.c_str(), H5T_NATIVE_DOUBLE, a.data.data(), a.rows, a.cols, true);
+    if (!a.columns.empty()) h5::attrOnDataset(file_, a.path.c_str(), "columns", a.columns);
+    if (!a.units.empty()) h5::attrOnDataset(file_, a.path.c_str(), "units", a.units);
     check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
 }
 

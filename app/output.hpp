@@ -8,6 +8,7 @@
 #include <fmt/os.h>
 #include <toml++/toml.h>
 
+#include "app/h5.hpp"
 #include "diagnostics/metrics.hpp"
 #include "fluid/particles.hpp"
 
@@ -48,7 +49,7 @@ private:
     void writeMeanFlowView(const NamedArray& u, const NamedArray& w, const std::vector<double>& originCell);
     void writeBlockViews(const std::vector<const NamedArray*>& series, const std::vector<Vec>& blockSizes);
     std::string dir_;
-    hid_t file_ = -1;
+    h5::Handle file_;
     FrameLog log_;
     std::array<std::size_t, 2> meanFlow_ = {0, 0};  // rows (z) and columns (x) of the mean-flow grid, once written
     std::vector<double> blockTimes_;                 // the blocks' sample times, once written

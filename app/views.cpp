@@ -17,11 +17,6 @@ void writeFloats(hid_t file, const std::string& path, const std::vector<float>& 
     h5::write(file, path.c_str(), H5T_NATIVE_FLOAT, v.data(), v.size() / cols, cols);
     h5::attrOnDataset(file, path.c_str(), "units", units);
 }
-void group(hid_t file, const char* path) {
-    const hid_t g = H5Gcreate2(file, path, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (g < 0) throw std::runtime_error(fmt::format("HDF5: cannot create group {}", path));
-    H5Gclose(g);
-}
 }  // namespace
 
 void FrameWriter::writeViews(const std::vector<NamedArray>& arrays, const std::vector<Vec>& blockSizes) {
@@ -68,9 +63,9 @@ void FrameWriter::writeBlockViews(const std::vector<const NamedArray*>& series, 
     std::vector<std::int32_t> quads(4 * nb), ids(nb);
     std::iota(quads.begin(), quads.end(), 0);
     std::iota(ids.begin(), ids.end(), 0);
-    group(file_, "block_outlines");
-    group(file_, "block_outlines/corners");
-    group(file_, "block_outlines/force");
+    h5::group(file_, "block_outlines");
+    h5::group(file_, "block_outlines/corners");
+    h5::group(file_, "block_outlines/force");
     h5::writeField(file_, "block_outlines/quads", quads);
     h5::writeField(file_, "block_outlines/id", ids);
     blockTimes_.clear();
