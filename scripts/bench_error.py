@@ -13,6 +13,7 @@ points with 0.5 < T < 3; the drop jet against the paper's tailwater
 11.27 cm (|h / 11.27 cm - 1|, after 10 s).
 """
 import argparse
+import csv
 import json
 import math
 import os
@@ -22,6 +23,7 @@ import sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from tabulate import tabulate  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 C = 15.0  # m/s, the cases' sound speed; dt = courant * d / c
@@ -51,8 +53,8 @@ def cases(quick):
 
 
 def martin_moyce():
-    rows = [l for l in open(os.path.join(ROOT, "tests", "data", "martin_moyce_1952_n2.csv")) if l[0].isdigit()]
-    return [tuple(map(float, r.split(","))) for r in rows]
+    with open(os.path.join(ROOT, "tests", "data", "martin_moyce_1952_n2.csv"), newline="") as f:
+        return [(float(r["T"]), float(r["Z"])) for r in csv.DictReader(line for line in f if not line.startswith("#"))]
 
 
 def error(scene, s):
@@ -125,16 +127,17 @@ def main():
         print(f"{scene:12s} {label:18s} {row['wall']:8.1f} s  error {err:.4f}", flush=True)
     json.dump(results, open(os.path.join(args.outdir, "bench_error.json"), "w"), indent=1)
     scenes = sorted({r["scene"] for r in results}, key=["hydrostatic", "dam_break", "drop_jet"].index)
+    table = []
+    for sc in scenes:
+        pts = [r for r in results if r["scene"] == sc]
+        front = pareto(pts)
+        for r in pts:
+            extra = f" (discharge balance {r['balance']:.4f})" if "balance" in r else ""
+            table.append([sc, r["config"], r["particles"], r["steps"], f"{r['wall']:.1f}", f"{r['error']:.4f}{extra}",
+                          r["measure"], "yes" if r in front else ""])
     with open(os.path.join(args.outdir, "bench_error.md"), "w") as md:
-        md.write("| case | configuration | particles | steps | wall time (s) | error | measure | on the Pareto front |\n")
-        md.write("| --- | --- | --- | --- | --- | --- | --- | --- |\n")
-        for sc in scenes:
-            pts = [r for r in results if r["scene"] == sc]
-            front = pareto(pts)
-            for r in pts:
-                extra = f" (discharge balance {r['balance']:.4f})" if "balance" in r else ""
-                md.write(f"| {sc} | {r['config']} | {r['particles']} | {r['steps']} | {r['wall']:.1f} | "
-                         f"{r['error']:.4f}{extra} | {r['measure']} | {'yes' if r in front else ''} |\n")
+        md.write(tabulate(table, headers=["case", "configuration", "particles", "steps", "wall time (s)", "error", "measure",
+                                          "on the Pareto front"], tablefmt="github") + "\n")
     fig, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 4))
     for ax, sc in zip(axes if len(scenes) > 1 else [axes], scenes):
         pts = [r for r in results if r["scene"] == sc]

@@ -4,6 +4,7 @@
 Usage: plot_run.py OUTDIR   (writes PNG files into OUTDIR)
 Uses Debian's /usr/bin/python3 with python3-h5py and python3-matplotlib.
 """
+import csv
 import json
 import os
 import sys
@@ -22,11 +23,9 @@ FLUID, WALL, DUMMY, BLOCK, INFLOW = 0, 1, 2, 3, 4
 
 def read_csv(path):
     """A CSV with '#' comment lines and a header row: returns {column: array}."""
-    with open(path) as f:
-        rows = [ln.strip() for ln in f if ln.strip() and not ln.startswith("#")]
-    head = rows[0].split(",")
-    data = np.array([[float(v) for v in r.split(",")] for r in rows[1:]])
-    return {h: data[:, k] for k, h in enumerate(head)}
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return {name: np.array([float(r[name]) for r in rows]) for name in rows[0]}
 
 
 def last_frames(h5, fraction):

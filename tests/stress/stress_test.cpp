@@ -82,21 +82,17 @@ TEST(Stress, DropJetDoubledInflow) {
 // The case reader's limits rest on it: every point they admit must run to the
 // end (c dt / d <= 0.3; with the collision model: <= 0.4; Mach <= 0.3), and the
 // plain scheme must fail at 0.4 for the paper's c = 15 m/s (else the limit is
-// needlessly tight). The whole map goes to stress_map.md in the build folder.
+// needlessly tight). The whole map goes to stress_map.csv in the build folder.
 TEST(Stress, SoundSpeedTimeStepMap) {
     const double d = 0.01, uMax = std::sqrt(2 * 9.81 * 0.2);
     const std::vector<double> speeds = {5, 10, 15, 30}, courants = {0.2, 0.3, 0.4, 0.5, 0.7, 1.0};
     const std::vector<std::pair<std::string, std::string>> aids = {
         {"plain", ""}, {"collision", "stability.collision=true"}, {"shifting", "stability.shifting=true"}};
-    std::ofstream md("stress_map.md");
-    md << "| aid | c (m/s) | Mach |";
-    for (double cr : courants) md << " c dt/d = " << cr << " |";
-    md << "\n|---|---|---|";
-    for (std::size_t k = 0; k < courants.size(); ++k) md << "---|";
-    md << "\n";
+    // One row a point (scripts/plot_stability_map.py draws it and makes the table).
+    std::ofstream csv("stress_map.csv");
+    csv << "aid,sound_speed,mach,courant,ran_to_end,simulated_time\n";
     for (const auto& [aid, set] : aids)
-        for (double c : speeds) {
-            md << "| " << aid << " | " << c << " | " << std::round(uMax / c * 100) / 100 << " |";
+        for (double c : speeds)
             for (double cr : courants) {
                 std::vector<std::string> o = {"particles.spacing=0.01", fmt::format("time.dt={}", cr * d / c),
                                               fmt::format("fluid.sound_speed={}", c), "numerics.enforce_limits=false",
@@ -104,7 +100,8 @@ TEST(Stress, SoundSpeedTimeStepMap) {
                 if (!set.empty()) o.push_back(set);
                 const RunResult r = cases_test::runCase("dam_break_obstacle.toml", o);
                 const bool ok = r.status == "ok";
-                md << (ok ? " ok |" : fmt::format(" fails at {:.2f} s |", r.summary["simulated_time"].get<double>()));
+                csv << fmt::format("{},{},{:.3g},{},{},{:.4g}\n", aid, c, uMax / c, cr, ok ? 1 : 0,
+                                   r.summary["simulated_time"].get<double>());
                 const bool admitted = cr <= (aid == "collision" ? 0.4 : 0.3) + 1e-9 && uMax / c <= 0.3;
                 if (admitted) {
                     EXPECT_TRUE(ok) << aid << ", c = " << c << ", c dt/d = " << cr << ": " << r.status;
@@ -113,6 +110,4 @@ TEST(Stress, SoundSpeedTimeStepMap) {
                     EXPECT_FALSE(ok) << "plain at c dt/d = 0.4 ran: the limit 0.3 is too tight";
                 }
             }
-            md << "\n";
-        }
 }
