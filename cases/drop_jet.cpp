@@ -60,6 +60,15 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     if (c.bufferLayers < static_cast<int>(std::ceil(s.fluid.influenceRatio)))
         in.fail("inflow.buffer_layers", "must cover the influence radius (at least ceil(r_e/d) layers)");
     if (c.inflowDepth < 2 * d) in.fail("inflow.depth", "must hold at least two particle layers");
+    const std::string mode = in.text("inflow.mode", "supercritical");
+    if (mode != "supercritical" && mode != "subcritical")
+        in.fail("inflow.mode", fmt::format("must be \"supercritical\" (depth and velocity imposed, the paper's) or "
+                                           "\"subcritical\" (discharge imposed, depth from the water downstream; got \"{}\")",
+                                           mode));
+    c.subcriticalInflow = mode == "subcritical";
+    c.followTime = in.positive("inflow.follow_time", c.followTime);
+    if (!c.subcriticalInflow && in.has("inflow.follow_time"))
+        in.fail("inflow.follow_time", "applies only with inflow.mode = \"subcritical\"");
     if (c.stepHeight + c.inflowDepth >= c.wallHeight) in.fail("channel.wall_height", "must exceed step_height + inflow depth");
 
     c.outlet = in.text("outlet.type");

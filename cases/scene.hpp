@@ -30,6 +30,8 @@ struct Channel {
     double apronLength = 0, bedDrop = 0;  // bed protection apron, and the lowered bed beyond it
     double inflowDepth = 0, inflowVelocity = 0;
     int bufferLayers = 4;
+    bool subcriticalInflow = false;  // inflow.mode = "subcritical": discharge imposed, depth follows the water
+    double followTime = 0.5;         // s, the subcritical buffer's relaxation time
     std::string outlet;        // "sill" or "level"
     double sillHeight = 0, sillLength = 0, sillX = 0;
     double targetDepth = 0;    // tailwater-level outlet, m

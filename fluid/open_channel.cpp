@@ -9,11 +9,33 @@ OpenChannel::OpenChannel(const OpenChannelSpec& spec, double spacing)
     : spec_(spec), d_(spacing), layers_(static_cast<int>(std::lround(spec.depth / spacing))) {
     crest_ = spec_.stationBed + spec_.targetDepth;
     stationDepth_ = spec_.targetDepth;
+    followed_ = spec_.depth;
+    velocity_ = spec_.velocity;
+}
+
+void OpenChannel::restore(const State& s) {
+    shift_ = s.shift, crest_ = s.crest, stationDepth_ = s.stationDepth, added_ = s.added, removed_ = s.removed;
+    if (s.followedDepth > 0) followed_ = s.followedDepth;  // checkpoints before the subcritical mode have none
+    if (spec_.followDepth) {
+        layers_ = std::max(2, static_cast<int>(std::lround(followed_ / d_)));
+        velocity_ = spec_.depth * spec_.velocity / (layers_ * d_);
+    }
+}
+
+// Subcritical inflow: the depth over the 3 d just past the buffer's end,
+// relaxed; a whole number of layers, and the velocity that carries the
+// imposed discharge through them exactly.
+void OpenChannel::follow(const Particles& p, double dt) {
+    const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
+    const double h = depthAt(p, bufferEnd + 1.5 * d_, d_);
+    followed_ += std::min(1.0, dt / spec_.followTime) * (h - followed_);
+    layers_ = std::max(2, static_cast<int>(std::lround(followed_ / d_)));
+    velocity_ = spec_.depth * spec_.velocity / (layers_ * d_);
 }
 
 void OpenChannel::spawnColumn(Particles& p, double x) const {
     Vec v = Vec::Zero();
-    v[0] = spec_.velocity;
+    v[0] = velocity_;
     for (int k = 0; k < layers_; ++k) {
         Vec pos = Vec::Zero();
         pos[0] = x;
@@ -57,8 +79,9 @@ double dischargeAt(const Particles& p, double x, double d) {
 void OpenChannel::afterStep(Particles& p, double dt) {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
     const std::size_t before = p.size();
+    if (spec_.followDepth) follow(p, dt);
     // A new column enters each time the last one has moved one spacing.
-    shift_ += spec_.velocity * dt;
+    shift_ += velocity_ * dt;
     while (shift_ >= d_) {
         shift_ -= d_;
         spawnColumn(p, spec_.inletX + 0.5 * d_ + shift_);
@@ -76,13 +99,21 @@ void OpenChannel::afterStep(Particles& p, double dt) {
     // in the pass that flags the outflow (a pass of its own would cost a fork
     // and a join per step). The new columns are inflow: neither released nor
     // flagged, and the station's depth counts inflow and fluid alike.
+    // A subcritical buffer also takes in the water that flows back into it
+    // (it would pile up over the buffer) and moves all of it at its velocity.
     const std::size_t n = p.size();
+    const bool follows = spec_.followDepth;
     flag_.resize(n);
     bool any = false;
 #pragma omp parallel for schedule(static) reduction(|| : any)
     for (std::size_t i = 0; i < n; ++i) {
         const Vec& x = p.pos[i];
         if (i < before && p.kind[i] == Kind::Inflow && x[0] >= bufferEnd) p.kind[i] = Kind::Fluid;
+        if (follows && x[0] < bufferEnd && isWater(p.kind[i])) {
+            p.kind[i] = Kind::Inflow;
+            p.vel[i] = Vec::Zero();
+            p.vel[i][0] = velocity_;
+        }
         const bool out = p.kind[i] == Kind::Fluid &&
                          (x[0] > spec_.outletX || (level && x[0] > spec_.sinkX0 && x[0] < spec_.sinkX1 && x[kUp] > crest_));
         flag_[i] = out ? 1 : 0;

@@ -16,6 +16,12 @@ struct OpenChannelSpec {
     double depth = 0;         // h_in, m
     double velocity = 0;      // v_in, m/s
     int bufferLayers = 4;     // columns of imposed velocity
+    // Subcritical inflow: the discharge depth * velocity is imposed, the
+    // buffer's depth follows the water just downstream of it (relaxed over
+    // followTime) and its velocity is the discharge over that depth. Off:
+    // depth and velocity both imposed (the paper's supercritical inflow).
+    bool followDepth = false;
+    double followTime = 0.5;  // s
     double outletX = 0;       // particles past it are removed, m
     // Tailwater-level outlet (off when targetDepth == 0): fluid in the sink
     // zone [sinkX0, sinkX1] above the crest is removed; an integral controller
@@ -46,20 +52,23 @@ public:
     long removed() const { return removed_; }
     double crest() const { return crest_; }
     double stationDepth() const { return stationDepth_; }
+    // The buffer's depth and velocity now (the spec's, unless it follows the water).
+    double inflowDepth() const { return layers_ * d_; }
+    double inflowVelocity() const { return velocity_; }
     const OpenChannelSpec& spec() const { return spec_; }
 
     // What a checkpoint holds beyond the particles.
     struct State {
         double shift, crest, stationDepth;
         long added, removed;
+        double followedDepth;  // the subcritical buffer's relaxed depth (m; the spec's depth otherwise)
     };
-    State state() const { return {shift_, crest_, stationDepth_, added_, removed_}; }
-    void restore(const State& s) {
-        shift_ = s.shift, crest_ = s.crest, stationDepth_ = s.stationDepth, added_ = s.added, removed_ = s.removed;
-    }
+    State state() const { return {shift_, crest_, stationDepth_, added_, removed_, followed_}; }
+    void restore(const State& s);
 
 private:
     void spawnColumn(Particles& p, double x) const;
+    void follow(const Particles& p, double dt);
 
     OpenChannelSpec spec_;
     double d_;
@@ -67,6 +76,8 @@ private:
     double shift_ = 0;  // distance the newest column has moved into the buffer
     long added_ = 0, removed_ = 0;
     double crest_ = 0, stationDepth_ = 0;
+    double followed_ = 0;   // relaxed depth below the buffer's end (subcritical), m
+    double velocity_ = 0;   // the buffer's velocity, m/s
     std::vector<std::uint8_t> flag_;
 };
 

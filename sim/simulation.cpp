@@ -17,6 +17,8 @@ OpenChannelSpec openChannelSpec(const Channel& c) {
     o.depth = c.inflowDepth;
     o.velocity = c.inflowVelocity;
     o.bufferLayers = c.bufferLayers;
+    o.followDepth = c.subcriticalInflow;
+    o.followTime = c.followTime;
     o.outletX = c.downstreamLength;
     if (c.outlet == "level") {
         o.targetDepth = c.targetDepth;

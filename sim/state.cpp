@@ -8,7 +8,7 @@ nlohmann::json stateToJson(const SimState& s) {
     nlohmann::json j = {{"rebuilds", s.rebuilds}, {"compactions", s.compactions}, {"metrics", s.metrics}};
     if (const auto& c = s.channel)
         j["channel"] = {{"shift", c->shift}, {"crest", c->crest}, {"station_depth", c->stationDepth},
-                        {"added", c->added}, {"removed", c->removed}};
+                        {"added", c->added}, {"removed", c->removed}, {"followed_depth", c->followedDepth}};
     if (s.blocks) j["blocks"] = blocksToJson(*s.blocks);
     if (!s.probes.is_null()) j["probes"] = s.probes;
     return j;
@@ -20,7 +20,8 @@ void stateFromJson(const nlohmann::json& j, SimState& s) {
     s.metrics = j.at("metrics");
     if (j.contains("channel")) {
         const auto& c = j.at("channel");
-        s.channel = OpenChannel::State{c.at("shift"), c.at("crest"), c.at("station_depth"), c.at("added"), c.at("removed")};
+        s.channel = OpenChannel::State{c.at("shift"),   c.at("crest"),   c.at("station_depth"),
+                                       c.at("added"),   c.at("removed"), c.value("followed_depth", 0.0)};
     }
     if (j.contains("blocks")) s.blocks = blocksFromJson(j.at("blocks"));
     if (j.contains("probes")) s.probes = j.at("probes");

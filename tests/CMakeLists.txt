@@ -2,7 +2,7 @@ include(GoogleTest)
 
 # The fluid core's tests link the fluid library alone: the build shows that it stands without the rest.
 add_executable(fluid_unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/fault_test.cpp
-               unit/loads_test.cpp)
+               unit/loads_test.cpp unit/open_channel_test.cpp)
 target_link_libraries(fluid_unit_tests PRIVATE emps_fluid GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS unit)
 

@@ -1,0 +1,81 @@
+// The open channel's inflow buffer: the paper's (supercritical) buffer keeps
+// its depth and velocity; the subcritical one follows the water downstream
+// of it and carries the imposed discharge exactly.
+#include <gtest/gtest.h>
+
+#include "fluid/open_channel.hpp"
+
+namespace emps {
+namespace {
+
+constexpr double d = 0.005;
+
+// Water of depth h on a flat bed from x0 to x1 (a particle per d^2, at rest).
+void addWater(Particles& p, double x0, double x1, double h) {
+    for (double x = x0 + 0.5 * d; x < x1; x += d)
+        for (double z = 0.5 * d; z < h; z += d) {
+            Vec pos = Vec::Zero();
+            pos[0] = x;
+            pos[kUp] = z;
+            p.add(pos, Vec::Zero(), Kind::Fluid);
+        }
+}
+
+OpenChannelSpec spec(bool follow) {
+    OpenChannelSpec s;
+    s.inletX = 0.0;
+    s.depth = 0.05;
+    s.velocity = 0.4;  // q = 0.02 m^2/s
+    s.bufferLayers = 4;
+    s.outletX = 1.0;
+    s.followDepth = follow;
+    s.followTime = 0.01;
+    return s;
+}
+
+// Steps with the water held still (the solver is not run): what the buffer
+// makes of water 8 cm deep downstream of it.
+OpenChannel afterSteps(bool follow, Particles& p, int steps) {
+    addWater(p, 0.0, 0.3, 0.08);
+    OpenChannel oc(spec(follow), d);
+    oc.initialise(p);
+    for (int k = 0; k < steps; ++k) oc.afterStep(p, 1e-4);
+    return oc;
+}
+
+TEST(OpenChannel, SupercriticalBufferKeepsItsDepthAndVelocity) {
+    Particles p;
+    const OpenChannel oc = afterSteps(false, p, 1000);
+    EXPECT_DOUBLE_EQ(oc.inflowDepth(), 0.05);
+    EXPECT_DOUBLE_EQ(oc.inflowVelocity(), 0.4);
+}
+
+TEST(OpenChannel, SubcriticalBufferFollowsTheWaterAndCarriesTheDischarge) {
+    Particles p;
+    const OpenChannel oc = afterSteps(true, p, 1000);  // 0.1 s, ten relaxation times
+    EXPECT_NEAR(oc.inflowDepth(), 0.08, 0.5 * d);
+    EXPECT_NEAR(oc.inflowDepth() * oc.inflowVelocity(), 0.02, 1e-12);
+    // All water in the buffer moves at its velocity, the water that was
+    // there (above the 5 cm the spec names) as well.
+    const double bufferEnd = 4 * d;
+    int inBuffer = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.pos[i][0] < bufferEnd) {
+            ++inBuffer;
+            EXPECT_EQ(p.kind[i], Kind::Inflow);
+            EXPECT_DOUBLE_EQ(p.vel[i][0], oc.inflowVelocity());
+        }
+    EXPECT_GE(inBuffer, 4 * 16);
+}
+
+TEST(OpenChannel, SubcriticalDepthSurvivesACheckpoint) {
+    Particles p;
+    const OpenChannel oc = afterSteps(true, p, 1000);
+    OpenChannel resumed(spec(true), d);
+    resumed.restore(oc.state());
+    EXPECT_DOUBLE_EQ(resumed.inflowDepth(), oc.inflowDepth());
+    EXPECT_DOUBLE_EQ(resumed.inflowVelocity(), oc.inflowVelocity());
+}
+
+}  // namespace
+}  // namespace emps
