@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
         if (verbose) spdlog::set_level(spdlog::level::debug);
         spdlog::info("{}: {} particles ({} fluid), output in {}", scene.name, scene.particles.size(),
                      scene.particles.count(emps::Kind::Fluid), opt.outDir);
+        if (const std::string w = emps::underResolvedBlocks(scene); !w.empty()) spdlog::warn("{}", w);
         const auto res = emps::runScene(scene, opt);
         std::cout << opt.outDir << "\n";  // the run's result: where its output is (./emps plots it)
         spdlog::info("{}: {} steps in {:.1f} s, {:.3g} particle-steps/s, status: {}", scene.name,

@@ -358,10 +358,23 @@ std::string describe(const Scene& s) {
     o << fmt::format("steps              {}\n", static_cast<long>(std::llround(s.endTime / f.dt)));
     for (std::size_t b = 0; s.rigid && b < s.rigid->blocks.size(); ++b) {
         const auto& k = s.rigid->blocks[b];
-        o << fmt::format("block {}            mass {:.4g} kg/m, relative submerged density {:.3f}\n", b,
-                         k.density * k.size[0] * k.size[kUp], k.density / f.density - 1.0);
+        o << fmt::format("block {}            mass {:.4g} kg/m, relative submerged density {:.3f}, smallest side {:.3g} d\n",
+                         b, k.density * k.size[0] * k.size[kUp], k.density / f.density - 1.0, k.size.minCoeff() / f.spacing);
     }
+    if (const std::string w = underResolvedBlocks(s); !w.empty()) o << "warning            " << w << "\n";
     return o.str();
+}
+
+std::string underResolvedBlocks(const Scene& s) {
+    constexpr double kMinSpacings = 8;
+    std::vector<std::size_t> coarse;
+    for (std::size_t b = 0; s.rigid && b < s.rigid->blocks.size(); ++b)
+        if (s.rigid->blocks[b].size.minCoeff() < kMinSpacings * s.fluid.spacing * (1 - 1e-9)) coarse.push_back(b);
+    if (coarse.empty()) return "";
+    return fmt::format("{} of {} blocks (first: block {}) have a side under {} particle spacings ({:.3g} m): the "
+                       "fluid's load on them is off by up to tens of per cent (docs/validation.md); refine "
+                       "particles.spacing or enlarge them",
+                       coarse.size(), s.rigid->blocks.size(), coarse[0], kMinSpacings, kMinSpacings * s.fluid.spacing);
 }
 
 }  // namespace emps

@@ -100,5 +100,9 @@ struct Scene {
 Scene buildScene(const toml::table& root);
 // Human-readable resolved parameters and derived numbers (./emps check).
 std::string describe(const Scene& s);
+// The blocks whose smallest side holds fewer than 8 particle spacings, as a
+// warning ("" if none): the pressure such a block feels is off by up to tens
+// of per cent (docs/validation.md, "A block needs about 8 spacings a side").
+std::string underResolvedBlocks(const Scene& s);
 
 }  // namespace emps
