@@ -29,6 +29,10 @@ void OpenChannel::follow(const Particles& p, double dt) {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
     const double h = depthAt(p, bufferEnd + 1.5 * d_, d_);
     followed_ += std::min(1.0, dt / spec_.followTime) * (h - followed_);
+    // Within half and twice the stated depth: the buffer's own released
+    // columns are part of what it measures, so without bounds a disturbance
+    // that deepens (or drains) the water there can run away with the depth.
+    followed_ = std::clamp(followed_, 0.5 * spec_.depth, 2.0 * spec_.depth);
     layers_ = std::max(2, static_cast<int>(std::lround(followed_ / d_)));
     velocity_ = spec_.depth * spec_.velocity / (layers_ * d_);
 }
