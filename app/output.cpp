@@ -154,53 +154,6 @@ std::string xdmfNumberType() {
 }
 }  // namespace
 
-// The blocks (quadrilaterals at their sample times) and the mean-flow grid,
-// once the run's end has written them.
-void FrameWriter::writeXdmfViews(fmt::ostream& out) const {
-    const std::size_t nb = blockCount_;
-    if (!blockTimes_.empty()) {
-        out.print("<Grid Name=\"blocks\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-        for (std::size_t k = 0; k < blockTimes_.size(); ++k) {
-            out.print("<Grid Name=\"blocks{}\" GridType=\"Uniform\">\n<Time Value=\"{:.9g}\"/>\n", k, blockTimes_[k]);
-            out.print("<Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"{0}\">\n<DataItem Dimensions=\"{0} 4\" "
-                      "NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">run.h5:/block_outlines/quads</DataItem>\n</Topology>\n",
-                      nb);
-            out.print("<Geometry GeometryType=\"XYZ\">\n<DataItem Dimensions=\"{} 3\" NumberType=\"Float\" Precision=\"4\" "
-                      "Format=\"HDF\">run.h5:/block_outlines/corners/{:06d}</DataItem>\n</Geometry>\n",
-                      4 * nb, k);
-            out.print("<Attribute Name=\"block\" AttributeType=\"Scalar\" Center=\"Cell\">\n<DataItem Dimensions=\"{}\" "
-                      "NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">run.h5:/block_outlines/id</DataItem>\n</Attribute>\n",
-                      nb);
-            out.print("<Attribute Name=\"fluid_force\" AttributeType=\"Vector\" Center=\"Cell\">\n<DataItem Dimensions=\"{} 3\" "
-                      "NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">run.h5:/block_outlines/force/{:06d}</DataItem>\n</Attribute>\n",
-                      nb, k);
-            out.print("</Grid>\n");
-        }
-        out.print("</Grid>\n");
-    }
-    // The mean flow as a temporal collection too (VTK's reader leaves out a
-    // lone static grid beside temporal ones), the same grid at the first and
-    // the last frame's time, so that it shows at every time.
-    if (const auto [nz, nx] = meanFlow_; nz > 0 && !log_.times.empty()) {
-        out.print("<Grid Name=\"mean_flow\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-        for (double t : {log_.times.front(), log_.times.back()}) {
-            out.print("<Grid Name=\"mean_flow\" GridType=\"Uniform\">\n<Time Value=\"{:.9g}\"/>\n", t);
-            out.print("<Topology TopologyType=\"3DSMesh\" Dimensions=\"{} 1 {}\"/>\n", nz, nx);
-            out.print("<Geometry GeometryType=\"XYZ\">\n<DataItem Dimensions=\"{} 3\" NumberType=\"Float\" Precision=\"4\" "
-                      "Format=\"HDF\">run.h5:/mean_flow/points_xyz</DataItem>\n</Geometry>\n",
-                      nz * nx);
-            out.print("<Attribute Name=\"mean_velocity\" AttributeType=\"Vector\" Center=\"Node\">\n<DataItem Dimensions=\"{} 3\" "
-                      "NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">run.h5:/mean_flow/velocity_xyz</DataItem>\n</Attribute>\n",
-                      nz * nx);
-            out.print("<Attribute Name=\"mean_speed\" AttributeType=\"Scalar\" Center=\"Node\">\n<DataItem Dimensions=\"{}\" "
-                      "NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">run.h5:/mean_flow/speed</DataItem>\n</Attribute>\n",
-                      nz * nx);
-            out.print("</Grid>\n");
-        }
-        out.print("</Grid>\n");
-    }
-}
-
 void FrameWriter::writeXdmf() const {
     const Particles none;  // the field list's element types, for the attributes' types
     // Written to a temporary and renamed: a reader never sees half a file.

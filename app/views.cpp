@@ -90,4 +90,52 @@ void FrameWriter::writeBlockViews(const std::vector<const NamedArray*>& series, 
     }
 }
 
+namespace {
+// An XDMF data item of run.h5's dataset `path`; `type` "Int" or "Float" (4 bytes).
+std::string item(const std::string& dims, const char* type, const std::string& path) {
+    return fmt::format("<DataItem Dimensions=\"{}\" NumberType=\"{}\" Precision=\"4\" Format=\"HDF\">run.h5:{}</DataItem>", dims,
+                       type, path);
+}
+std::string attribute(const char* name, const char* kind, const char* centre, const std::string& data) {
+    return fmt::format("<Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"{}\">\n{}\n</Attribute>\n", name, kind, centre, data);
+}
+}  // namespace
+
+// The blocks (quadrilaterals at their sample times) and the mean-flow grid,
+// once the run's end has written them.
+void FrameWriter::writeXdmfViews(fmt::ostream& out) const {
+    const std::size_t nb = blockCount_;
+    const std::string nb3 = fmt::format("{} 3", nb);
+    if (!blockTimes_.empty()) {
+        out.print("<Grid Name=\"blocks\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+        for (std::size_t k = 0; k < blockTimes_.size(); ++k) {
+            out.print("<Grid Name=\"blocks{}\" GridType=\"Uniform\">\n<Time Value=\"{:.9g}\"/>\n", k, blockTimes_[k]);
+            out.print("<Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"{}\">\n{}\n</Topology>\n", nb,
+                      item(fmt::format("{} 4", nb), "Int", "/block_outlines/quads"));
+            out.print("<Geometry GeometryType=\"XYZ\">\n{}\n</Geometry>\n",
+                      item(fmt::format("{} 3", 4 * nb), "Float", fmt::format("/block_outlines/corners/{:06d}", k)));
+            out.print("{}", attribute("block", "Scalar", "Cell", item(fmt::format("{}", nb), "Int", "/block_outlines/id")));
+            out.print("{}", attribute("fluid_force", "Vector", "Cell", item(nb3, "Float", fmt::format("/block_outlines/force/{:06d}", k))));
+            out.print("</Grid>\n");
+        }
+        out.print("</Grid>\n");
+    }
+    // The mean flow as a temporal collection too (VTK's reader leaves out a
+    // lone static grid beside temporal ones), the same grid at the first and
+    // the last frame's time, so that it shows at every time.
+    if (const auto [nz, nx] = meanFlow_; nz > 0 && !log_.times.empty()) {
+        const std::string n = fmt::format("{}", nz * nx), n3 = fmt::format("{} 3", nz * nx);
+        out.print("<Grid Name=\"mean_flow\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+        for (double t : {log_.times.front(), log_.times.back()}) {
+            out.print("<Grid Name=\"mean_flow\" GridType=\"Uniform\">\n<Time Value=\"{:.9g}\"/>\n", t);
+            out.print("<Topology TopologyType=\"3DSMesh\" Dimensions=\"{} 1 {}\"/>\n", nz, nx);
+            out.print("<Geometry GeometryType=\"XYZ\">\n{}\n</Geometry>\n", item(n3, "Float", "/mean_flow/points_xyz"));
+            out.print("{}", attribute("mean_velocity", "Vector", "Node", item(n3, "Float", "/mean_flow/velocity_xyz")));
+            out.print("{}", attribute("mean_speed", "Scalar", "Node", item(n, "Float", "/mean_flow/speed")));
+            out.print("</Grid>\n");
+        }
+        out.print("</Grid>\n");
+    }
+}
+
 }  // namespace emps
