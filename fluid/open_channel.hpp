@@ -76,7 +76,7 @@ private:
     double shift_ = 0;  // distance the newest column has moved into the buffer
     long added_ = 0, removed_ = 0;
     double crest_ = 0, stationDepth_ = 0;
-    double followed_ = 0;   // relaxed depth below the buffer's end (subcritical), m
+    double followed_ = 0;   // relaxed depth just past the buffer's end (subcritical), m
     double velocity_ = 0;   // the buffer's velocity, m/s
     std::vector<std::uint8_t> flag_;
 };
