@@ -67,9 +67,12 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     const bool forces = f.size() == p.size();
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec& x = p.pos[i];
-        if (isWater(p.kind[i])) {
+        // The surface over the fixed bed: water and the (submerged) blocks in it (depthAt says why).
+        if (isWater(p.kind[i]) || p.kind[i] == Kind::Block) {
             const int b = static_cast<int>(std::floor((x[0] - binX0_) / binDx_));
             if (b >= 0 && b < nBins_) depth[static_cast<std::size_t>(b)] += volume_ / binDx_;
+        }
+        if (isWater(p.kind[i])) {
             if (inWindow) {
                 const int gi = static_cast<int>(std::floor((x[0] - grid_.x0) / grid_.cell));
                 const int gk = static_cast<int>(std::floor((x[kUp] - grid_.z0) / grid_.cell));

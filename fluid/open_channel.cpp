@@ -69,7 +69,7 @@ double depthAt(const Particles& p, double x, double d) {
     const std::size_t size = p.size();
 #pragma omp parallel for schedule(static) reduction(+ : n)
     for (std::size_t i = 0; i < size; ++i)
-        if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) ++n;
+        if ((isWater(p.kind[i]) || p.kind[i] == Kind::Block) && std::abs(p.pos[i][0] - x) < 1.5 * d) ++n;
     return n * d * d / (3 * d);
 }
 

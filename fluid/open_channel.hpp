@@ -33,7 +33,9 @@ struct OpenChannelSpec {
 };
 
 // Water depth at section x from the water's volume in a window 3 d wide,
-// N d^2 / (3 d): robust to spray, unlike the highest particle.
+// N d^2 / (3 d): robust to spray, unlike the highest particle. Block
+// particles count as water: a submerged block raises the surface over the
+// fixed bed by its own volume, and a depth of water alone would dip there.
 double depthAt(const Particles& p, double x, double spacing);
 // Unit discharge through section x over the same window: sum u d^2 / (3 d), m^2/s.
 double dischargeAt(const Particles& p, double x, double spacing);
