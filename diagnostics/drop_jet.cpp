@@ -68,7 +68,7 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec& x = p.pos[i];
         // The surface over the fixed bed: water and the (submerged) blocks in it (depthAt says why).
-        if (isWater(p.kind[i]) || p.kind[i] == Kind::Block) {
+        if (inWaterColumn(p.kind[i])) {
             const int b = static_cast<int>(std::floor((x[0] - binX0_) / binDx_));
             if (b >= 0 && b < nBins_) depth[static_cast<std::size_t>(b)] += volume_ / binDx_;
         }

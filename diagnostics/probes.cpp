@@ -50,8 +50,7 @@ Vec probeVelocity(const Particles& p, const Vec& x, double re) {
 double probeLevel(const Particles& p, double x, double d) {
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.size(); ++i)
-        if ((isWater(p.kind[i]) || p.kind[i] == Kind::Block) && std::abs(p.pos[i][0] - x) < 1.5 * d)
-            lowest = std::min(lowest, p.pos[i][kUp]);
+        if (inWaterColumn(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) lowest = std::min(lowest, p.pos[i][kUp]);
     // The column's volume over its width is the open channel's depth at x (same window; a
     // submerged block counts as part of the column, as depthAt counts it).
     return std::isfinite(lowest) ? lowest - 0.5 * d + depthAt(p, x, d) : std::numeric_limits<double>::quiet_NaN();

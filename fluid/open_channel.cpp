@@ -16,25 +16,26 @@ OpenChannel::OpenChannel(const OpenChannelSpec& spec, double spacing)
 void OpenChannel::restore(const State& s) {
     shift_ = s.shift, crest_ = s.crest, stationDepth_ = s.stationDepth, added_ = s.added, removed_ = s.removed;
     if (s.followedDepth > 0) followed_ = s.followedDepth;  // checkpoints before the subcritical mode have none
-    if (spec_.followDepth) {
-        layers_ = std::max(2, static_cast<int>(std::lround(followed_ / d_)));
-        velocity_ = spec_.depth * spec_.velocity / (layers_ * d_);
-    }
+    if (spec_.followDepth) setFollowedDepth(followed_);
 }
 
-// Subcritical inflow: the depth over the 3 d just past the buffer's end,
-// relaxed; a whole number of layers, and the velocity that carries the
-// imposed discharge through them exactly.
+// A whole number of layers for the followed depth, and the velocity that
+// carries the imposed discharge through them exactly.
+void OpenChannel::setFollowedDepth(double depth) {
+    followed_ = depth;
+    layers_ = std::max(2, static_cast<int>(std::lround(followed_ / d_)));
+    velocity_ = spec_.depth * spec_.velocity / (layers_ * d_);
+}
+
+// Subcritical inflow: the depth over the 3 d just past the buffer's end, relaxed.
 void OpenChannel::follow(const Particles& p, double dt) {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
     const double h = depthAt(p, bufferEnd + 1.5 * d_, d_);
-    followed_ += std::min(1.0, dt / spec_.followTime) * (h - followed_);
     // Within half and twice the stated depth: the buffer's own released
     // columns are part of what it measures, so without bounds a disturbance
     // that deepens (or drains) the water there can run away with the depth.
-    followed_ = std::clamp(followed_, 0.5 * spec_.depth, 2.0 * spec_.depth);
-    layers_ = std::max(2, static_cast<int>(std::lround(followed_ / d_)));
-    velocity_ = spec_.depth * spec_.velocity / (layers_ * d_);
+    setFollowedDepth(std::clamp(followed_ + std::min(1.0, dt / spec_.followTime) * (h - followed_), 0.5 * spec_.depth,
+                           2.0 * spec_.depth));
 }
 
 void OpenChannel::spawnColumn(Particles& p, double x) const {
@@ -69,7 +70,7 @@ double depthAt(const Particles& p, double x, double d) {
     const std::size_t size = p.size();
 #pragma omp parallel for schedule(static) reduction(+ : n)
     for (std::size_t i = 0; i < size; ++i)
-        if ((isWater(p.kind[i]) || p.kind[i] == Kind::Block) && std::abs(p.pos[i][0] - x) < 1.5 * d) ++n;
+        if (inWaterColumn(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) ++n;
     return n * d * d / (3 * d);
 }
 

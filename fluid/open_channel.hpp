@@ -37,6 +37,8 @@ struct OpenChannelSpec {
 // particles count as water: a submerged block raises the surface over the
 // fixed bed by its own volume, and a depth of water alone would dip there.
 double depthAt(const Particles& p, double x, double spacing);
+// What the volume of a water column counts: the water and the blocks in it.
+constexpr bool inWaterColumn(Kind k) { return isWater(k) || k == Kind::Block; }
 // Unit discharge through section x over the same window: sum u d^2 / (3 d), m^2/s.
 double dischargeAt(const Particles& p, double x, double spacing);
 
@@ -71,6 +73,7 @@ public:
 private:
     void spawnColumn(Particles& p, double x) const;
     void follow(const Particles& p, double dt);
+    void setFollowedDepth(double depth);
 
     OpenChannelSpec spec_;
     double d_;
