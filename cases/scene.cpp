@@ -134,6 +134,7 @@ void readBlocks(const CaseReader& in, Scene& s) {
         spec.angle = in.number(k + "angle", 0.0);
         spec.density = in.positive(k + "density");
         spec.friction = in.nonNegative(k + "friction");
+        if (in.has(k + "tow_velocity")) spec.tow = in.vec(k + "tow_velocity");
         r.blocks.push_back(spec);
     }
     for (const BlockSpec& b : readBlockLayers(in, s)) r.blocks.push_back(b);

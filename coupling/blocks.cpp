@@ -63,7 +63,8 @@ bool BlockCoupling::inside(const Vec& p) const {
 void BlockCoupling::addParticles(Particles& p) {
     for (std::size_t b = 0; b < specs_.size(); ++b) {
         firstId_.push_back(p.nextId);
-        for (const auto& q : local_[b]) p.add(specs_[b].center + rotate(q, specs_[b].angle), Vec::Zero(), Kind::Block, static_cast<std::int32_t>(b));
+        for (const auto& q : local_[b])
+            p.add(specs_[b].center + rotate(q, specs_[b].angle), specs_[b].tow, Kind::Block, static_cast<std::int32_t>(b));
     }
 }
 
@@ -82,6 +83,20 @@ void BlockCoupling::place(Particles& p) const {
         w[kUp] = st[b].angularVelocity * r[0];
         p.vel[i] = fromRigid(st[b].velocity) + w;
     }
+}
+
+// Held blocks: the towed ones advance by tow dt, at velocity tow.
+void BlockCoupling::tow(Particles& p, double dt) {
+    bool any = false;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        if (specs_[b].tow.isZero()) continue;
+        rigid::State s = world_->state(bodies_[b]);
+        s.center += dt * toRigid(specs_[b].tow);
+        s.velocity = toRigid(specs_[b].tow);
+        world_->setState(bodies_[b], s);
+        any = true;
+    }
+    if (any) place(p);
 }
 
 void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt, double time) {
@@ -103,7 +118,10 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
         applied_[b] = a < 1.0 ? Vec(applied_[b] + a * (force_[b] - applied_[b])) : force_[b];
         appliedTorque_[b] = a < 1.0 ? appliedTorque_[b] + a * (torque_[b] - appliedTorque_[b]) : torque_[b];
     }
-    if (time <= release_) return;
+    if (time <= release_) {
+        tow(p, dt);
+        return;
+    }
     for (std::size_t b = 0; b < bodies_.size(); ++b) world_->setLoad(bodies_[b], toRigid(applied_[b]), appliedTorque_[b]);
     world_->step(dt, substeps_);
     place(p);

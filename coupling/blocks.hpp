@@ -19,6 +19,10 @@ struct BlockSpec {
     double angle = 0;       // rad
     double density = 2300;  // kg/m^3
     double friction = 0.6;
+    // While held (before the release time), a towed block moves at this
+    // velocity instead of standing still: water flowing past it at -tow,
+    // with no channel to settle (docs/validation.md, "A towed block").
+    Vec tow = Vec::Zero();  // m/s
 };
 
 // Whether p lies inside the block (its rotated rectangle).
@@ -96,6 +100,7 @@ public:
 
 private:
     void place(Particles& p) const;
+    void tow(Particles& p, double dt);
     void addUplift(const Particles& p, const std::vector<rigid::State>& st);
 
     std::vector<BlockSpec> specs_;

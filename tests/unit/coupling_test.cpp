@@ -44,6 +44,25 @@ TEST(Coupling, KnownLoadGivesForceTorqueAndRigidMotion) {
     }
 }
 
+// A towed block, while held, moves at its tow velocity whatever the load,
+// and its particles carry that velocity; once released, Bullet takes over.
+TEST(Coupling, TowedBlockMovesAtItsVelocityWhileHeld) {
+    const double d = 0.01, dt = 1e-3;
+    BlockSpec spec{planar(0.3, 0.5), planar(0.04, 0.04), 0.0, 2000.0, 0.5};
+    spec.tow = planar(0.25, -0.05);
+    BlockCoupling bc({spec}, {}, d, planar(0, -9.81), 1, 1e-3);
+    bc.setReleaseTime(1.0);
+    Particles p;
+    bc.addParticles(p);
+    const Vec first = p.pos[0];
+    std::vector<Vec> f(p.size(), planar(-3.0, 7.0));  // a load that would move a free block otherwise
+    for (int k = 1; k <= 100; ++k) bc.afterStep(p, f, dt, k * dt);
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR((p.vel[i] - spec.tow).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((p.pos[0] - first - 100 * dt * spec.tow).norm(), 0.0, 1e-12);
+    bc.record(0.1, p);
+    EXPECT_NEAR((bc.history()[0].back().center - spec.center - 100 * dt * spec.tow).norm(), 0.0, 1e-12);
+}
+
 TEST(Coupling, InsideTestFollowsTheRotatedBlock) {
     BlockSpec spec{planar(0, 0), planar(0.1, 0.02), M_PI / 2, 2000.0, 0.5};  // stood on end
     BlockCoupling bc({spec}, {}, 0.01, planar(0, -9.81), 1, 1e-3);

@@ -114,3 +114,37 @@ TEST(RestingBlock, VerticalFluidForceOnAnImpermeableBedIsTheWaterAbove) {
     const double above = -1000 * 9.81 * (0.2 - 0.04) * 0.08;
     EXPECT_NEAR(meanVerticalForce(r), above, 0.05 * std::abs(above));
 }
+
+namespace {
+// The towed block's mean drag (N/m, against the tow) over 1-3 s, from its load cell.
+double towedDrag(const std::vector<std::string>& overrides) {
+    const RunResult r = cases_test::runCase("towed_block.toml", overrides);
+    EXPECT_EQ(r.status, "ok");
+    double sum = 0;
+    int n = 0;
+    for (const auto& probe : r.summary["probes"])
+        if (probe["name"] == "load")
+            for (const auto& s : probe["series"])
+                if (s[0].get<double>() >= 1.0) sum -= s[1][0].get<double>(), ++n;
+    EXPECT_GT(n, 0);
+    return sum / n;
+}
+}  // namespace
+
+// A body towed at constant speed far from the surface and the bed feels a
+// drag that does not depend on the water's depth above it (the pressure
+// level does not enter an incompressible flow): the same square at 15 and
+// 40 cm below the surface of the 0.5 m tank, within 20%. And its drag
+// coefficient lies between 1.8 and 3.2: 2.1 for a square cylinder at
+// Re = 1e4 (Okajima 1982; Lyn et al. 1995), raised by the block's 8% of the
+// depth and the 2D wake, by at most half. Measured (session 13): 16.5 and
+// 40.2 N/m, C_D 8.1: the drag follows the pressure level, not the flow
+// (docs/validation.md, "A towed block").
+TEST(TowedBlockKnownDiscrepancy, DragIsASquareCylindersAndDoesNotDependOnDepth) {
+    const double shallow = towedDrag({}), deep = towedDrag({"blocks.0.center=[0.25, 0.10]"});
+    const double cd = shallow / (0.5 * 1000 * 0.32 * 0.32 * 0.04);
+    std::printf("towed block drag: %.2f N/m at 15 cm, %.2f N/m at 40 cm below the surface; C_D %.2f\n", shallow, deep, cd);
+    EXPECT_NEAR(deep / shallow, 1.0, 0.2);
+    EXPECT_GT(cd, 1.8);
+    EXPECT_LT(cd, 3.2);
+}
