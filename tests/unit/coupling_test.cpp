@@ -45,7 +45,7 @@ TEST(Coupling, KnownLoadGivesForceTorqueAndRigidMotion) {
 }
 
 // A towed block, while held, moves at its tow velocity whatever the load,
-// and its particles carry that velocity; once released, Bullet takes over.
+// and its particles carry that velocity.
 TEST(Coupling, TowedBlockMovesAtItsVelocityWhileHeld) {
     const double d = 0.01, dt = 1e-3;
     BlockSpec spec{planar(0.3, 0.5), planar(0.04, 0.04), 0.0, 2000.0, 0.5};
