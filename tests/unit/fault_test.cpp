@@ -50,9 +50,9 @@ TEST(Faults, WallPenetrationIsNamed) {
     f.dt = 1e-4;
     f.soundSpeed = 10;
     Particles p;
-    for (int k = 0; k < 10; ++k) p.add(Vec(0.5 + 0.01 * k, 0.2), Vec::Zero(), Kind::Dummy);
-    p.add(Vec(0.5, 0.5), Vec::Zero(), Kind::Fluid);
-    p.add(Vec(0.555, 0.2051), Vec::Zero(), Kind::Fluid);  // 0.5 d above a dummy
+    for (int k = 0; k < 10; ++k) p.add(planar(0.5 + 0.01 * k, 0.2), Vec::Zero(), Kind::Dummy);
+    p.add(planar(0.5, 0.5), Vec::Zero(), Kind::Fluid);
+    p.add(planar(0.555, 0.2051), Vec::Zero(), Kind::Fluid);  // 0.5 d above a dummy
     Solver s(f, p, Box{Vec::Zero(), Vec::Ones()});
     for (int k = 0; k < 10; ++k) s.step();  // the check runs every 10 steps
     const auto fault = s.check();
