@@ -29,6 +29,15 @@ inline RunResult runCase(const std::string& name, const std::vector<std::string>
     return runScene(scene, opt);
 }
 
+// The series [[t, value], ...] of the probe called name in a run's summary.
+// A run without it throws: a comparison over no samples would pass.
+inline const nlohmann::json& probeSeries(const RunResult& r, const std::string& name) {
+    if (const auto probes = r.summary.find("probes"); probes != r.summary.end())
+        for (const auto& probe : *probes)
+            if (probe.at("name") == name) return probe.at("series");
+    throw std::runtime_error("the run has no probe named " + name);
+}
+
 // A thread that raises SIGINT once a run has written its first checkpoint in
 // dir (or after two minutes): a signal after a wall-clock delay would come at a
 // simulated time that depends on the machine's speed and load.

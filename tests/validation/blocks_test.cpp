@@ -122,10 +122,8 @@ double towedDrag(const std::vector<std::string>& overrides) {
     EXPECT_EQ(r.status, "ok");
     double sum = 0;
     int n = 0;
-    for (const auto& probe : r.summary["probes"])
-        if (probe["name"] == "load")
-            for (const auto& s : probe["series"])
-                if (s[0].get<double>() >= 1.0) sum -= s[1][0].get<double>(), ++n;
+    for (const auto& s : cases_test::probeSeries(r, "load"))
+        if (s[0].get<double>() >= 1.0) sum -= s[1][0].get<double>(), ++n;
     EXPECT_GT(n, 0);
     return sum / n;
 }

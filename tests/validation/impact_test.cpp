@@ -17,10 +17,8 @@ TEST(DamBreakImpactKnownDiscrepancy, ProbeP1FollowsBuchner) {
     ASSERT_EQ(r.status, "ok");
     const double H = 0.6, g = 9.81, rho = 1000;
     Series p1;
-    for (const auto& probe : r.summary["probes"])
-        if (probe["name"] == "P1")
-            for (const auto& s : probe["series"])
-                p1.push_back({s[0].get<double>() * std::sqrt(g / H), s[1].get<double>() / (rho * g * H)});
+    for (const auto& s : cases_test::probeSeries(r, "P1"))
+        p1.push_back({s[0].get<double>() * std::sqrt(g / H), s[1].get<double>() / (rho * g * H)});
     ASSERT_FALSE(p1.empty());
     double err = 0, peak = 0;
     int n = 0;
