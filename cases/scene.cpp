@@ -152,6 +152,13 @@ void readBlocks(const CaseReader& in, Scene& s) {
     if (r.loadFilterTime > kMaxLoadFilterTime)
         in.fail("rigid.load_filter_time", fmt::format("must be at most {} s: longer smooths the flow's own unsteadiness, "
                                                       "not only the water's sound", kMaxLoadFilterTime));
+    const std::string load = in.text("rigid.load", "pair_forces");
+    if (load != "pair_forces" && load != "surface_pressure")
+        in.fail("rigid.load", fmt::format("must be \"pair_forces\" or \"surface_pressure\" (got \"{}\")", load));
+    r.surfaceLoad = load == "surface_pressure";
+    if (r.surfaceLoad && !s.fluid.loads.extrapolatedWalls)
+        in.fail("rigid.load", "\"surface_pressure\" reads the blocks' pressure extrapolated from the water: "
+                              "it needs numerics.wall_pressure = \"extrapolated\"");
     double smallest = 1e30;
     for (const auto& b : r.blocks) smallest = std::min(smallest, b.size.minCoeff());
     // Bullet's contact sits within the margin of the surface: 5% of a block is

@@ -63,6 +63,7 @@ struct Rigid {
     bool uplift = false;             // permeable bed: pore pressure under resting blocks
     double releaseTime = 0;          // s: blocks held until then
     double loadFilterTime = 0;       // s: Bullet's load low-passed over it (0: raw; coupling/blocks.hpp)
+    bool surfaceLoad = false;        // rigid.load = "surface_pressure" (coupling/blocks.hpp)
     double motionThreshold = 1e-3;   // m: a block "moves" once displaced this far
     double dislodgedFraction = 0.5;  // of its size: displaced this far, a block is dislodged
     double dislodgedAngle = 0.5236;  // rad (30 degrees): or rotated this far

@@ -19,6 +19,9 @@ constexpr double kUpliftWindowWidth = 3;   // columns of fluid averaged beside e
 constexpr double kUpliftWindowHeight = 2;  // layers above the bed: the pressure nearest the pore water
 constexpr double kRestingGap = 0.5;        // a base this close to the bed rests on it (half a lattice step)
 constexpr double kRestingTilt = 0.1;       // rad: tilted more, the base no longer seals on the bed
+constexpr int kFaces = 4;                  // of a block, in its own frame: -x, +x, -z, +z
+constexpr int kBaseFace = 2;               // -z: the base that rests on a bed
+Vec faceNormal(int f) { return planar(f == 0 ? -1.0 : f == 1 ? 1.0 : 0.0, f == 2 ? -1.0 : f == 3 ? 1.0 : 0.0); }
 }  // namespace
 
 bool insideBlock(const BlockSpec& b, const Vec& p) {
@@ -37,6 +40,7 @@ BlockCoupling::BlockCoupling(const std::vector<BlockSpec>& blocks, const std::ve
         bodies_.push_back(world_->addBox({toRigid(s.center), toRigid(s.size), s.angle, s.density, s.friction}));
         // Lattice (k + 1/2) d in the block's own frame, centred on its centre.
         std::vector<Vec> pts;
+        std::vector<std::uint8_t> faces;
         const int nx = static_cast<int>(std::lround(s.size[0] / d_)), nz = static_cast<int>(std::lround(s.size[kUp] / d_));
         for (int k = 0; k < nz; ++k)
             for (int i = 0; i < nx; ++i) {
@@ -44,8 +48,10 @@ BlockCoupling::BlockCoupling(const std::vector<BlockSpec>& blocks, const std::ve
                 q[0] = (i + 0.5) * d_ - 0.5 * s.size[0];
                 q[kUp] = (k + 0.5) * d_ - 0.5 * s.size[kUp];
                 pts.push_back(q);
+                faces.push_back(static_cast<std::uint8_t>((i == 0) | (i == nx - 1) << 1 | (k == 0) << 2 | (k == nz - 1) << 3));
             }
         local_.push_back(std::move(pts));
+        faces_.push_back(std::move(faces));
     }
     force_.assign(specs_.size(), Vec::Zero());
     torque_.assign(specs_.size(), 0.0);
@@ -105,13 +111,18 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
     std::vector<rigid::State> st;
     for (int body : bodies_) st.push_back(world_->state(body));
     // Serial sum in particle order: deterministic for any thread count.
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.kind[i] != Kind::Block) continue;
-        const auto b = static_cast<std::size_t>(p.body[i]);
-        force_[b] += f[i];
-        torque_[b] += cross(p.pos[i] - fromRigid(st[b].center), f[i]);
+    if (!surface_)
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.kind[i] != Kind::Block) continue;
+            const auto b = static_cast<std::size_t>(p.body[i]);
+            force_[b] += f[i];
+            torque_[b] += cross(p.pos[i] - fromRigid(st[b].center), f[i]);
+        }
+    if (uplift_ || surface_) {
+        const Resting r = resting(st);
+        if (uplift_) addUplift(p, st, r);
+        if (surface_) addSurfaceLoad(p, st, r.sealed);
     }
-    if (uplift_) addUplift(p, st);
     // The filter runs while a block is held, so that it is settled at release.
     const double a = filter_ > 0 ? 1.0 - std::exp(-dt / filter_) : 1.0;
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -142,22 +153,30 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
 // column starts at zero pressure; a depth-based uplift threw every block off
 // in the first 0.5 s of a run). Once a block lifts or tips, water reaches the
 // base as particles instead.
-void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State>& st) {
+BlockCoupling::Resting BlockCoupling::resting(const std::vector<rigid::State>& st) const {
     const std::size_t nb = specs_.size();
-    const double window = kUpliftWindowWidth * d_, gap = re_;
-    std::vector<double> bed(nb, -1e30), left(nb), right(nb), count(2 * nb, 0.0), sum(2 * nb, 0.0);
-    std::vector<std::uint8_t> sealed(nb, 0);
+    Resting r{std::vector<double>(nb, -1e30), std::vector<double>(nb), std::vector<double>(nb),
+              std::vector<std::uint8_t>(nb, 0)};
     for (std::size_t b = 0; b < nb; ++b) {
         const Vec c = fromRigid(st[b].center);
         const double a = st[b].angle, w = specs_[b].size[0], h = specs_[b].size[kUp];
         for (const auto& box : fixed_)
-            if (box.lo[0] < c[0] && c[0] < box.hi[0] && box.hi[kUp] <= c[kUp]) bed[b] = std::max(bed[b], box.hi[kUp]);
+            if (box.lo[0] < c[0] && c[0] < box.hi[0] && box.hi[kUp] <= c[kUp]) r.bed[b] = std::max(r.bed[b], box.hi[kUp]);
         const double halfW = 0.5 * (std::abs(std::cos(a)) * w + std::abs(std::sin(a)) * h);
         const double base = c[kUp] - 0.5 * (std::abs(std::cos(a)) * h + std::abs(std::sin(a)) * w);
-        sealed[b] = std::abs(a) < kRestingTilt && base - bed[b] < kRestingGap * d_;
-        left[b] = c[0] - halfW;
-        right[b] = c[0] + halfW;
+        r.sealed[b] = std::abs(a) < kRestingTilt && base - r.bed[b] < kRestingGap * d_;
+        r.left[b] = c[0] - halfW;
+        r.right[b] = c[0] + halfW;
     }
+    return r;
+}
+
+void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State>& st, const Resting& r) {
+    const std::size_t nb = specs_.size();
+    const double window = kUpliftWindowWidth * d_, gap = re_;
+    const auto &bed = r.bed, &left = r.left, &right = r.right;
+    const auto& sealed = r.sealed;
+    std::vector<double> count(2 * nb, 0.0), sum(2 * nb, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.kind[i] != Kind::Fluid) continue;
         const Vec& x = p.pos[i];
@@ -175,6 +194,28 @@ void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State
         const double w = specs_[b].size[0], a = st[b].angle;
         force_[b] += 0.5 * (pl + pr) * w * planar(-std::sin(a), std::cos(a));
         torque_[b] += (pr - pl) * w * w / 12.0;
+    }
+}
+
+// The surface load: -P_face n d per face an outer particle lies on (a corner
+// two), P_face = P_i - rho0 g n_z d/2 from the particle's centre to its face
+// (clamped at 0), about the centre of mass. The base of a block resting on a
+// bed (Resting::sealed) takes none: no water reaches it as particles, and on
+// a permeable bed the uplift gives its pore pressure instead.
+void BlockCoupling::addSurfaceLoad(const Particles& p, const std::vector<rigid::State>& st,
+                                   const std::vector<std::uint8_t>& sealed) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != Kind::Block) continue;
+        const auto b = static_cast<std::size_t>(p.body[i]);
+        const std::uint8_t faces = faces_[b][static_cast<std::size_t>(p.id[i] - firstId_[b])];
+        for (int face = 0; face < kFaces; ++face) {
+            if (!(faces >> face & 1) || (face == kBaseFace && sealed[b])) continue;
+            const Vec n = rotate(faceNormal(face), st[b].angle);
+            const double pf = std::max(0.0, p.pressure[i] - fluidDensity_ * gravity_ * n[kUp] * 0.5 * d_);
+            const Vec load = -pf * d_ * n;
+            force_[b] += load;
+            torque_[b] += cross(p.pos[i] + 0.5 * d_ * n - fromRigid(st[b].center), load);
+        }
     }
 }
 

@@ -79,6 +79,16 @@ public:
     // peaks, not the flow, set a resting block creeping. The recorded load
     // stays the raw one.
     void setLoadFilter(double tau) { filter_ = tau; }
+    // The load from the pressure on the block's faces instead of the pair
+    // forces' reactions: each outer particle's pressure (the solver's,
+    // extrapolated from the water; numerics.wall_pressure) carried
+    // hydrostatically to the face d/2 out, times d, along the face's normal.
+    // Why: across a receding face the water stands off farther than a
+    // spacing, where the pair weight is a third lower, so the pair forces
+    // pass on less than the water's pressure there (docs/validation.md, "A
+    // towed block"). The water still feels the pair forces, so the block's
+    // load is then no longer their exact reaction.
+    void setSurfaceLoad(bool on) { surface_ = on; }
 
     std::size_t count() const { return specs_.size(); }
     const std::vector<BlockSpec>& specs() const { return specs_; }
@@ -101,7 +111,15 @@ public:
 private:
     void place(Particles& p) const;
     void tow(Particles& p, double dt);
-    void addUplift(const Particles& p, const std::vector<rigid::State>& st);
+    // Per block: the top of the solid under its centre, its extent in x, and
+    // whether it rests flat on that solid (its base within d/2, tilted < 0.1 rad).
+    struct Resting {
+        std::vector<double> bed, left, right;
+        std::vector<std::uint8_t> sealed;
+    };
+    Resting resting(const std::vector<rigid::State>& st) const;
+    void addUplift(const Particles& p, const std::vector<rigid::State>& st, const Resting& r);
+    void addSurfaceLoad(const Particles& p, const std::vector<rigid::State>& st, const std::vector<std::uint8_t>& sealed);
 
     std::vector<BlockSpec> specs_;
     double d_;
@@ -109,6 +127,7 @@ private:
     std::unique_ptr<rigid::World> world_;
     std::vector<int> bodies_;
     std::vector<std::vector<Vec>> local_;  // particle offsets in each block's frame
+    std::vector<std::vector<std::uint8_t>> faces_;  // per particle: the faces it lies on (bits: -x, +x, -z, +z)
     std::vector<std::int64_t> firstId_;
     std::vector<Vec> force_;
     std::vector<double> torque_;
@@ -116,7 +135,7 @@ private:
     std::vector<double> appliedTorque_;
     std::vector<std::vector<BlockSample>> history_;
     std::vector<Box> fixed_;
-    bool uplift_ = false;
+    bool uplift_ = false, surface_ = false;
     double release_ = 0, filter_ = 0;
     double gravity_, fluidDensity_ = 1000, re_ = 0;
 };

@@ -42,6 +42,7 @@ std::unique_ptr<BlockCoupling> makeBlocks(const Scene& scene) {
     blocks->setUplift(r.uplift, scene.fluid.density, scene.res.re);
     blocks->setReleaseTime(r.releaseTime);
     blocks->setLoadFilter(r.loadFilterTime);
+    blocks->setSurfaceLoad(r.surfaceLoad);
     return blocks;
 }
 }  // namespace

@@ -106,6 +106,48 @@ TEST(Coupling, UpliftFromThePressureBesideARestingBlock) {
     }
 }
 
+// The surface load (rigid.load = "surface_pressure") of still water H deep:
+// each block particle holding the hydrostatic pressure at its centre (what
+// the extrapolation gives it), the faces take it hydrostatically to d/2
+// out, so the load is the buoyancy rho g w h exactly, tilted or not, and
+// without torque when upright. A block resting on a permeable bed (uplift
+// on) gets the same: its base takes the pore pressure beside it instead. On
+// an impermeable bed its base takes nothing: the load is the water above,
+// -rho g (H - h) w.
+TEST(Coupling, SurfaceLoadOfStillWaterIsTheBuoyancy) {
+    const double d = 0.01, re = 0.021, w = 0.06, h = 0.04, rho = 1000, g = 9.81, H = 0.3;
+    struct Setup {
+        double angle, lift;
+        bool uplift;
+    };
+    for (const Setup& c : {Setup{0.0, 0.02, false}, Setup{0.3, 0.05, false}, Setup{0.0, 0.0, true}, Setup{0.0, 0.0, false}}) {
+        BlockSpec spec{planar(0.5, 0.5 * h + c.lift), planar(w, h), c.angle, 2000.0, 0.5};
+        const Box bed{planar(0.0, -0.1), planar(1.0, 0.0)};
+        BlockCoupling bc({spec}, {bed}, d, planar(0, -g), 1, 1e-3);
+        bc.setUplift(c.uplift, rho, re);
+        bc.setSurfaceLoad(true);
+        Particles p;
+        bc.addParticles(p);
+        for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = rho * g * (H - p.pos[i][kUp]);
+        for (int side = 0; side < 2; ++side)  // the uplift's windows, r_e beyond each side
+            for (int col = 0; col < 3; ++col)
+                for (int k = 0; k < 2; ++k) {
+                    const double x = side ? 0.5 + 0.5 * w + re + (col + 0.5) * d : 0.5 - 0.5 * w - re - (col + 0.5) * d;
+                    p.add(planar(x, (k + 0.5) * d), Vec::Zero(), Kind::Fluid);
+                    p.pressure.back() = rho * g * (H - p.pos.back()[kUp]);
+                }
+        bc.afterStep(p, std::vector<Vec>(p.size(), planar(5.0, 5.0)), 1e-6);  // pair forces: ignored
+        bc.record(0, p);
+        const Vec F = bc.lastForce()[0];
+        EXPECT_NEAR(F[0], 0.0, 1e-9) << c.angle;
+        const bool impermeableBase = c.lift == 0.0 && !c.uplift;
+        EXPECT_NEAR(F[kUp], impermeableBase ? -rho * g * (H - h) * w : rho * g * w * h, 1e-9) << c.angle;
+        if (c.angle == 0.0) {
+            EXPECT_NEAR(bc.history()[0].back().torque, 0.0, 1e-9);
+        }
+    }
+}
+
 // The velocities recorded beside a block: the water's mean u over the
 // block's height one block length upstream, and within r_e above its top;
 // NaN where no water is.

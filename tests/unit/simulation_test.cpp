@@ -114,6 +114,28 @@ TEST(Simulation, LoadFilterLongerThanTheFlowsTimeScalesIsRefused) {
     EXPECT_EQ(tankWithBlock("[rigid]\nload_filter_time = 0.02\n").rigid->loadFilterTime, 0.02);
 }
 
+// rigid.load = "surface_pressure" reads the blocks' extrapolated pressure:
+// without numerics.wall_pressure = "extrapolated" the case is refused, naming
+// both keys; an unknown load is refused too.
+TEST(Simulation, SurfaceLoadNeedsTheExtrapolatedWallPressure) {
+    auto refusal = [](const std::string& extra) -> std::string {
+        try {
+            tankWithBlock(extra);
+        } catch (const CaseError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    const std::string eos = refusal("[rigid]\nload = \"surface_pressure\"\n");
+    EXPECT_NE(eos.find("rigid.load"), std::string::npos) << eos;
+    EXPECT_NE(eos.find("numerics.wall_pressure"), std::string::npos) << eos;
+    const std::string unknown = refusal("[rigid]\nload = \"surface\"\n");
+    EXPECT_NE(unknown.find("pair_forces"), std::string::npos) << unknown;
+    const Scene ok = tankWithBlock("[rigid]\nload = \"surface_pressure\"\n[numerics]\nwall_pressure = \"extrapolated\"\n");
+    EXPECT_TRUE(ok.rigid->surfaceLoad);
+    EXPECT_FALSE(tankWithBlock().rigid->surfaceLoad);
+}
+
 // Bullet's angle wraps at +-pi; a block that tumbles over turns on, and its
 // largest rotation says so.
 TEST(Simulation, MaxRotationCountsATumbleThroughHalfATurn) {
