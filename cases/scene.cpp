@@ -27,7 +27,20 @@ constexpr double kMaxParticles = 2e6;
 // A block's load filter (rigid.load_filter_time): the flows here vary over 0.1 s and more.
 constexpr double kMaxLoadFilterTime = 0.05;
 
+// dimension = 2 (default) or 3, checked first: a case of the other dimension
+// would otherwise be refused for the length of its first vector.
+void readDimension(const CaseReader& in) {
+    const long dim = in.integer("dimension", 2);
+    if (dim != 2 && dim != 3) in.fail("dimension", fmt::format("must be 2 or 3 (got {})", dim));
+    if (dim != kDim)
+        in.fail("dimension", fmt::format("the case is {}D{}, but this build of emps is {}D: build it with cmake -DEMPS_DIM={}",
+                                         dim, in.has("dimension") ? "" : " (no dimension key: 2 by default)", kDim, dim));
+    if (kDim == 3)
+        in.fail("dimension", "the 3D build has no scene builders yet: every scene lays out the x-z plane only");
+}
+
 void readCommon(const CaseReader& in, Scene& s) {
+    readDimension(in);
     s.name = in.text("name");
     s.type = in.text("scene");
     auto& f = s.fluid;

@@ -115,6 +115,16 @@ TEST(CaseFile, DiagnosticsWindowsAreKeysWithChecks) {
     }
 }
 
+// The top-level dimension: 2 by default; a 3D case in this 2D build is
+// refused for its dimension, before its vectors' lengths.
+TEST(CaseFile, DimensionIsCheckedFirst) {
+    EXPECT_EQ(errorOf(kTank, {"dimension=2"}), "");
+    const std::string three = errorOf(kTank, {"dimension=3", "gravity=[0.0, 0.0, -9.81]"});
+    EXPECT_NE(three.find("dimension"), std::string::npos) << three;
+    EXPECT_NE(three.find("-DEMPS_DIM=3"), std::string::npos) << three;
+    EXPECT_NE(errorOf(kTank, {"dimension=1"}).find("must be 2 or 3"), std::string::npos);
+}
+
 TEST(CaseFile, LoadOptionsAreCheckedByKey) {
     EXPECT_EQ(errorOf(kTank, {"numerics.density=\"continuity\"", "numerics.wall_pressure=\"extrapolated\""}), "");
     EXPECT_NE(errorOf(kTank, {"numerics.density=\"summed\""}).find("numerics.density"), std::string::npos);
