@@ -1,10 +1,17 @@
 include(GoogleTest)
 
 # The fluid core's tests link the fluid library alone: the build shows that it stands without the rest.
-add_executable(fluid_unit_tests unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/fault_test.cpp
-               unit/loads_test.cpp unit/open_channel_test.cpp)
+set(EMPS_FLUID_TESTS unit/kernels_test.cpp unit/operators_test.cpp unit/neighbours_test.cpp unit/fault_test.cpp
+    unit/loads_test.cpp unit/open_channel_test.cpp)
+add_executable(fluid_unit_tests ${EMPS_FLUID_TESTS})
 target_link_libraries(fluid_unit_tests PRIVATE emps_fluid GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS unit)
+# The same tests on the fluid core in 3D (fluid/CMakeLists.txt), named 3d:...
+if(TARGET emps_fluid3d)
+  add_executable(fluid_unit_tests_3d ${EMPS_FLUID_TESTS})
+  target_link_libraries(fluid_unit_tests_3d PRIVATE emps_fluid3d GTest::gtest_main)
+  gtest_discover_tests(fluid_unit_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
+endif()
 
 add_executable(unit_tests unit/case_file_test.cpp unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp
                unit/cli_test.cpp unit/simulation_test.cpp unit/probes_test.cpp

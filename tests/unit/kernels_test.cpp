@@ -1,6 +1,8 @@
+#include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "fluid/kernels.hpp"
@@ -20,16 +22,20 @@ TEST(Weights, FormulasAndCutoff) {
     EXPECT_NEAR(weightGrad(re * (1 - 1e-9), re), 0.0, 1e-8);
 }
 
-TEST(Reference, MatchesHandCountedLattice2D) {
-    // With r_e = 2.1 d the support holds 4 neighbours at d, 4 at sqrt(2) d and
-    // 4 at 2 d (the next shell, sqrt(5) d = 2.24 d, is outside).
+TEST(Reference, MatchesHandCountedLattice) {
+    // With r_e = 2.1 d the support holds, in 2D, 4 neighbours at d, 4 at
+    // sqrt(2) d and 4 at 2 d (the next shell, sqrt(5) d = 2.24 d, is
+    // outside); in 3D 6 at d, 12 at sqrt(2) d, 8 at sqrt(3) d and 6 at 2 d.
     const double d = 0.005, re = 2.1 * d;
-    const double r[3] = {d, std::sqrt(2.0) * d, 2.0 * d};
+    const std::vector<std::pair<int, double>> shells =
+        kDim == 2 ? std::vector<std::pair<int, double>>{{4, 1.0}, {4, std::sqrt(2.0)}, {4, 2.0}}
+                  : std::vector<std::pair<int, double>>{{6, 1.0}, {12, std::sqrt(2.0)}, {8, std::sqrt(3.0)}, {6, 2.0}};
     double n0 = 0, n0g = 0, r2w = 0;
-    for (double x : r) {
-        n0 += 4 * (re / x + x / re - 2);
-        n0g += 4 * (re / x - x / re);
-        r2w += 4 * x * x * (re / x + x / re - 2);
+    for (const auto& [count, r] : shells) {
+        const double x = r * d;
+        n0 += count * (re / x + x / re - 2);
+        n0g += count * (re / x - x / re);
+        r2w += count * x * x * (re / x + x / re - 2);
     }
     const Reference ref = referenceValues(d, re);
     EXPECT_NEAR(ref.n0, n0, 1e-12 * n0);

@@ -22,23 +22,36 @@ FluidParams params() {
     return f;
 }
 
-// Water on lattice points (i + 1/2) d, 0 <= i < nx, 0 <= k < nz, above
-// `wallRows` rows of wall particles; velocity u(r) and density change dr(r).
+// In 3D the blocks are nx deep in y, and a point (x, z) lies at y = kMidY.
+constexpr double kMidY = 0.105;
+Vec point(double x, double z) {
+    Vec v = planar(x, z);
+    if constexpr (kDim == 3) v[1] = kMidY;
+    return v;
+}
+const Box kSpace{Vec::Constant(-1), Vec::Constant(1)};
+
+// Water on lattice points (i + 1/2) d, 0 <= i < nx, 0 <= k < nz (and
+// 0 <= j < nx in y in 3D), above `wallRows` rows of wall particles; velocity
+// u(r) and density change dr(r).
 template <class U, class R>
 Particles block(int nx, int nz, int wallRows, U u, R dr) {
     Particles p;
+    const int ny = kDim == 3 ? nx : 1;
     for (int k = -wallRows; k < nz; ++k)
-        for (int i = 0; i < nx; ++i) {
-            const Vec x = planar((i + 0.5) * kD, (k + 0.5) * kD);
-            p.add(x, k < 0 ? Vec(Vec::Zero()) : u(x), k < 0 ? Kind::Wall : Kind::Fluid);
-            if (k >= 0) p.densityChange.back() = dr(x);
-        }
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+                Vec x = planar((i + 0.5) * kD, (k + 0.5) * kD);
+                if constexpr (kDim == 3) x[1] = (j + 0.5) * kD;
+                p.add(x, k < 0 ? Vec(Vec::Zero()) : u(x), k < 0 ? Kind::Wall : Kind::Fluid);
+                if (k >= 0) p.densityChange.back() = dr(x);
+            }
     return p;
 }
 
 std::size_t at(const Particles& p, double x, double z) {
     for (std::size_t i = 0; i < p.size(); ++i)
-        if ((p.pos[i] - planar(x, z)).norm() < 0.3 * kD) return i;
+        if ((p.pos[i] - point(x, z)).norm() < 0.3 * kD) return i;
     return p.size();
 }
 }  // namespace
@@ -47,11 +60,11 @@ std::size_t at(const Particles& p, double x, double z) {
 // where the neighbourhood is full (the lattice's centre).
 TEST(LoadOptions, ContinuityDensityFollowsTheDivergence) {
     const double a = 2.0;
-    const Vec centre = planar(0.1, 0.1);
+    const Vec centre = point(0.1, 0.1);
     const Particles p = block(20, 20, 0, [&](const Vec& x) { return Vec(-a * (x - centre)); }, [](const Vec&) { return 0.0; });
     FluidParams f = params();
     f.loads.diffusion = 0.0;
-    Solver s(f, p, Box{planar(-1, -1), planar(1, 1)});
+    Solver s(f, p, kSpace);
     s.step();
     const std::size_t i = at(s.particles(), 0.105, 0.105);
     ASSERT_LT(i, s.particles().size());
@@ -68,13 +81,13 @@ TEST(LoadOptions, HydrostaticColumnStaysAndTheWallExtrapolatesIt) {
     FluidParams f = params();
     f.gravity = planar(0, -kG);
     f.loads.extrapolatedWalls = true;
-    Solver s(f, p, Box{planar(-1, -1), planar(1, 1)});
+    Solver s(f, p, kSpace);
     s.step();
     const Particles& q = s.particles();
     const std::size_t fluid = at(q, 0.105, 0.055), wall = at(q, 0.105, -0.005);
     ASSERT_LT(fluid, q.size());
     ASSERT_LT(wall, q.size());
     // One step of gravity changes the density by O(dt^2): the diffusion adds nothing.
-    EXPECT_NEAR(q.densityChange[fluid], hydro(planar(0.105, 0.055)), 1e-6 * hydro(planar(0, 0)));
+    EXPECT_NEAR(q.densityChange[fluid], hydro(point(0.105, 0.055)), 1e-6 * hydro(planar(0, 0)));
     EXPECT_NEAR(q.pressure[wall], kRho * kG * (H + 0.005), 1e-4 * kRho * kG * H);
 }

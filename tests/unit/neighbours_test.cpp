@@ -14,7 +14,7 @@ TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
     std::mt19937 rng(42);
     const std::size_t n = 3000;
     cloud_test::Cloud c = cloud_test::randomCloud(n, rng, [](std::size_t i) { return i % 3 != 0; });  // some rows not wanted
-    const double radius = 0.031;
+    const double radius = cloud_test::radiusLike2D(0.031);
     const PairList pl = cloud_test::search(c, radius);
     const std::vector<Vec>& pos = c.pos;
     const std::vector<std::uint8_t>& needs = c.needs;
@@ -52,7 +52,7 @@ TEST(Neighbours, CompactionAfterRemovalEqualsSearch) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const std::size_t n = 4000;
     cloud_test::Cloud all = cloud_test::randomCloud(n, rng, [&](std::size_t) { return u(rng) < 0.7; });
-    const double radius = 0.03;
+    const double radius = cloud_test::radiusLike2D(0.03);
     PairList pl = cloud_test::search(all, radius);
     std::vector<std::uint32_t> newIndex(n);
     cloud_test::Cloud kept;

@@ -19,16 +19,17 @@ struct Lattice {
     std::vector<std::uint8_t> all;  // every particle active
 };
 
-// A (2m+1)^2 lattice of spacing d around the origin; rows for every particle.
+// A (2m+1)^dim lattice of spacing d around the origin; rows for every particle.
 Lattice makeLattice(double d, double re, int m) {
     Lattice L;
-    for (int i = -m; i <= m; ++i)
-        for (int k = -m; k <= m; ++k) {
-            Vec p = Vec::Zero();
-            p[0] = i * d;
-            p[kUp] = k * d;
-            L.pos.push_back(p);
-        }
+    const int side = 2 * m + 1;
+    int count = 1;
+    for (int a = 0; a < kDim; ++a) count *= side;
+    for (int c = 0; c < count; ++c) {  // the last axis fastest
+        Vec p = Vec::Zero();
+        for (int a = kDim - 1, rest = c; a >= 0; --a, rest /= side) p[a] = (rest % side - m) * d;
+        L.pos.push_back(p);
+    }
     Box b{Vec::Constant(-(m + 1) * d), Vec::Constant((m + 1) * d)};
     CellList cl;
     Grid g{b.lo, re, IVec::Constant(static_cast<int>(std::ceil((b.hi[0] - b.lo[0]) / re)) + 1)};
@@ -60,13 +61,13 @@ auto moveBy(Vec* pos, double step) {
 }  // namespace
 
 // On a full lattice the sums are exact for these fields (the lattice is
-// symmetric under reflection and 90-degree rotation, so sum_j r_ij r_ij^T w_grad/|r|^2
+// symmetric under reflection and 90-degree rotation, in 2D and 3D, so sum_j r_ij r_ij^T w_grad/|r|^2
 // = n0_grad/dim I): only round-off remains, hence the 1e-9 relative tolerance.
 TEST(Operators, GradientOfLinearPressureIsExact) {
     const double d = 0.01, re = 2.1 * d;
     Lattice L = makeLattice(d, re, 4);
     const Reference ref = referenceValues(d, re);
-    Vec a;
+    Vec a = Vec::Zero();
     a[0] = 1234.0;
     a[kUp] = -9810.0;
     std::vector<double> P(L.pos.size());
@@ -90,7 +91,7 @@ TEST(Operators, RenormalizedGradientIsExactOnACompressedLattice) {
     const double d = 0.01, re = 2.1 * d;
     Lattice L = makeLattice(0.98 * d, re, 4);
     const Reference ref = referenceValues(d, re);
-    Vec a;
+    Vec a = Vec::Zero();
     a[0] = 1234.0;
     a[kUp] = -9810.0;
     std::vector<double> P(L.pos.size()), norm(L.pos.size(), 0.0);
@@ -121,6 +122,7 @@ TEST(Operators, LaplacianOfQuadraticVelocityIsExact) {
     std::vector<Vec> u(L.pos.size());
     for (std::size_t i = 0; i < u.size(); ++i) {
         const double x = L.pos[i][0] + 0.37, z = L.pos[i][kUp] - 0.21;  // off-origin field
+        u[i] = Vec::Zero();
         u[i][0] = x * x + 3 * z;
         u[i][kUp] = 2 * z * z - x * z;
     }

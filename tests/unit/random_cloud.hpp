@@ -31,6 +31,10 @@ Cloud randomCloud(std::size_t n, std::mt19937& rng, Need need) {
     return c;
 }
 
+// The radius that holds as many partners in the unit cube as r2 holds in
+// the unit square: pi r2^2 = 4/3 pi r^3 in 3D.
+inline double radiusLike2D(double r2) { return kDim == 2 ? r2 : std::cbrt(0.75 * r2 * r2); }
+
 // The grid of cells of the given size over the unit square, with a margin.
 inline Grid unitSquareGrid(double cell) {
     return {Vec::Constant(-cell), cell, IVec::Constant(static_cast<int>(std::ceil(1.0 / cell)) + 2)};
