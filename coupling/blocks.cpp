@@ -138,21 +138,6 @@ void BlockCoupling::afterStep(Particles& p, const std::vector<Vec>& f, double dt
     place(p);
 }
 
-// Uplift on a permeable bed: a block that rests flat on a solid (its base
-// within d/2 of the solid's top, tilted less than 0.1 rad) covers pore water
-// at the pressure of the water at the bed beside it. That pressure is the mean
-// over the fluid particles in a window 3 d wide, r_e away from each side
-// (outside the block's kernel support, where the fluid thins) and in the
-// lowest 2 d, each particle's pressure carried down to the bed hydrostatically.
-// Under the base it is taken linear between the two sides; its resultant
-// p_mean w acts along the base normal, with torque (p_R - p_L) w^2 / 12 about
-// the centre. The flow's pressure on the top and sides comes from the
-// particles, so fast flow over the block (low pressure on top) lifts it.
-// Why the particles' pressure and not a hydrostatic one from the depth: the
-// uplift must build up with the fluid's own pressure (a weakly compressible
-// column starts at zero pressure; a depth-based uplift threw every block off
-// in the first 0.5 s of a run). Once a block lifts or tips, water reaches the
-// base as particles instead.
 BlockCoupling::Resting BlockCoupling::resting(const std::vector<rigid::State>& st) const {
     const std::size_t nb = specs_.size();
     Resting r{std::vector<double>(nb, -1e30), std::vector<double>(nb), std::vector<double>(nb),
@@ -171,6 +156,21 @@ BlockCoupling::Resting BlockCoupling::resting(const std::vector<rigid::State>& s
     return r;
 }
 
+// Uplift on a permeable bed: a block that rests flat on a solid (its base
+// within d/2 of the solid's top, tilted less than 0.1 rad) covers pore water
+// at the pressure of the water at the bed beside it. That pressure is the mean
+// over the fluid particles in a window 3 d wide, r_e away from each side
+// (outside the block's kernel support, where the fluid thins) and in the
+// lowest 2 d, each particle's pressure carried down to the bed hydrostatically.
+// Under the base it is taken linear between the two sides; its resultant
+// p_mean w acts along the base normal, with torque (p_R - p_L) w^2 / 12 about
+// the centre. The flow's pressure on the top and sides comes from the
+// particles, so fast flow over the block (low pressure on top) lifts it.
+// Why the particles' pressure and not a hydrostatic one from the depth: the
+// uplift must build up with the fluid's own pressure (a weakly compressible
+// column starts at zero pressure; a depth-based uplift threw every block off
+// in the first 0.5 s of a run). Once a block lifts or tips, water reaches the
+// base as particles instead.
 void BlockCoupling::addUplift(const Particles& p, const std::vector<rigid::State>& st, const Resting& r) {
     const std::size_t nb = specs_.size();
     const double window = kUpliftWindowWidth * d_, gap = re_;

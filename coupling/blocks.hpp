@@ -84,10 +84,10 @@ public:
     // extrapolated from the water; numerics.wall_pressure) carried
     // hydrostatically to the face d/2 out, times d, along the face's normal.
     // Why: across a receding face the water stands off farther than a
-    // spacing, where the pair weight is a third lower, so the pair forces
-    // pass on less than the water's pressure there (docs/validation.md, "A
-    // towed block"). The water still feels the pair forces, so the block's
-    // load is then no longer their exact reaction.
+    // spacing, where the pair weight is lower, so the pair forces pass on
+    // less than the water's pressure there (docs/validation.md, "The load
+    // from the faces' pressure"). The water still feels the pair forces, so
+    // the block's load is then no longer their exact reaction.
     void setSurfaceLoad(bool on) { surface_ = on; }
 
     std::size_t count() const { return specs_.size(); }
