@@ -82,7 +82,8 @@ public:
     // The load from the pressure on the block's faces instead of the pair
     // forces' reactions: each outer particle's pressure (the solver's,
     // extrapolated from the water; numerics.wall_pressure) carried
-    // hydrostatically to the face d/2 out, times d, along the face's normal.
+    // hydrostatically (with the water's density given to setUplift) to the
+    // face d/2 out, times d, along the face's normal.
     // Why: across a receding face the water stands off farther than a
     // spacing, where the pair weight is lower, so the pair forces pass on
     // less than the water's pressure there (docs/validation.md, "The load
