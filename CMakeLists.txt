@@ -8,7 +8,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-set(EMPS_DIM 2 CACHE STRING "Number of space dimensions")
+# Every module that depends on the number of space dimensions is built twice
+# from the same sources: NAME in 2D and NAME3d in 3D (fluid/dim.hpp reads
+# EMPS_DIM, which emps_fluid passes on to everything linked to it). Each
+# module's CMakeLists loops over these suffixes.
+set(EMPS_SUFFIXES "" 3d)
+function(emps_dim_of suffix out)
+  if(suffix STREQUAL "3d")
+    set(${out} 3 PARENT_SCOPE)
+  else()
+    set(${out} 2 PARENT_SCOPE)
+  endif()
+endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

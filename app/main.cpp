@@ -1,13 +1,32 @@
 // Command line of the E-MPS tool; the ./emps wrapper builds and calls it.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include "app/run.hpp"
 #include "app/version.hpp"
 #include "cases/case_file.hpp"
+
+namespace {
+// The command line built for the other number of space dimensions, beside
+// this one, if the case asks for that dimension: a 3D case given to the 2D
+// binary runs in the 3D one with the same arguments. Without it the scene's
+// own check refuses the case by its dimension key.
+std::filesystem::path otherDimension(const toml::table& c) {
+    const auto dim = c["dimension"].value<std::int64_t>().value_or(2);
+    if (dim == emps::kDim || (dim != 2 && dim != 3)) return {};
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) return {};
+    auto other = self.parent_path() / EMPS_OTHER_CLI;
+    return std::filesystem::exists(other) ? other : std::filesystem::path{};
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     // Messages and progress go to stderr: stdout carries only what a command
@@ -45,7 +64,12 @@ int main(int argc, char** argv) {
         return shown == 0 ? 0 : 2;
     }
     try {
-        emps::Scene scene = emps::buildScene(emps::loadCaseTable(casePath, overrides));
+        const toml::table table = emps::loadCaseTable(casePath, overrides);
+        if (const auto other = otherDimension(table); !other.empty()) {
+            execv(other.c_str(), argv);
+            throw std::runtime_error(fmt::format("cannot start {}: {}", other.string(), std::strerror(errno)));
+        }
+        emps::Scene scene = emps::buildScene(table);
         if (check->parsed()) {
             std::cout << emps::describe(scene);
             return 0;

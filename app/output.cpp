@@ -52,7 +52,7 @@ namespace {
 // vector. In single precision: they are for viewing (12 bytes a particle
 // each); the N x 2 doubles stay for analysis and scripts (README).
 constexpr bool kSpatialCopies = kDim == 2;
-void writeSpatial(hid_t group, const std::string& name, const std::vector<Vec>& v, const char* units) {
+[[maybe_unused]] void writeSpatial(hid_t group, const std::string& name, const std::vector<Vec>& v, const char* units) {
     std::vector<float> xyz(3 * v.size());
     for (std::size_t i = 0; i < v.size(); ++i) {
         xyz[3 * i] = static_cast<float>(v[i][0]);

@@ -22,13 +22,16 @@ struct Geometry {
     double wallThickness = 0; // of the shapes the builders make, m
 };
 
-// A box spanning x0..x1 streamwise and z0..z1 vertically (other axes zero):
-// the scene builders' shapes live in the x-z plane.
-inline Box planeBox(double x0, double z0, double x1, double z1) {
+// A box spanning x0..x1 streamwise, z0..z1 vertically and, in 3D, y0..y1
+// across (ignored in 2D).
+inline Box spanBox(double x0, double z0, double x1, double z1, double y0, double y1) {
     Vec lo = Vec::Zero(), hi = Vec::Zero();
     lo[0] = x0, lo[kUp] = z0, hi[0] = x1, hi[kUp] = z1;
+    if constexpr (kDim == 3) lo[1] = y0, hi[1] = y1;
     return {lo, hi};
 }
+// The same with no extent across: the x-z plane of a 2D scene.
+inline Box planeBox(double x0, double z0, double x1, double z1) { return spanBox(x0, z0, x1, z1, 0.0, 0.0); }
 
 // Solid lattice points within r_e of open space become Wall (they carry a
 // pressure), those within r_e of a Wall become Dummy (they complete its

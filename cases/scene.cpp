@@ -33,10 +33,21 @@ void readDimension(const CaseReader& in) {
     const long dim = in.integer("dimension", 2);
     if (dim != 2 && dim != 3) in.fail("dimension", fmt::format("must be 2 or 3 (got {})", dim));
     if (dim != kDim)
-        in.fail("dimension", fmt::format("the case is {}D{}, but this build of emps is {}D: build it with cmake -DEMPS_DIM={}",
-                                         dim, in.has("dimension") ? "" : " (no dimension key: 2 by default)", kDim, dim));
-    if (kDim == 3)
-        in.fail("dimension", "the 3D build has no scene builders yet: every scene lays out the x-z plane only");
+        in.fail("dimension", fmt::format("the case is {}D{}, but this is the {}D solver: {} runs it (emps_cli hands "
+                                         "it over by itself)",
+                                         dim, in.has("dimension") ? "" : " (no dimension key: 2 by default)", kDim,
+                                         dim == 3 ? "emps_cli3d" : "emps_cli"));
+}
+
+// The scenes and parts that have a 3D layout so far (issue 21): the tanks.
+void checkBuiltIn3D(const CaseReader& in, const Scene& s) {
+    if constexpr (kDim == 3) {
+        if (s.type != "hydrostatic" && s.type != "dam_break")
+            in.fail("scene", fmt::format("'{}' has no 3D layout yet (3D scenes: hydrostatic, dam_break)", s.type));
+        if (in.arrayLength("blocks") > 0 || in.arrayLength("block_layers") > 0)
+            in.fail(in.arrayLength("blocks") > 0 ? "blocks" : "block_layers",
+                    "3D cases take no blocks yet: the rigid bodies move in the x-z plane only");
+    }
 }
 
 void readCommon(const CaseReader& in, Scene& s) {
@@ -278,6 +289,7 @@ Scene sceneWithoutParticles(const CaseReader& in) {
         for (const auto& [name, build] : sceneBuilders()) known += (known.empty() ? "" : ", ") + name;
         in.fail("scene", fmt::format("unknown scene '{}' ({})", s.type, known));
     }
+    checkBuiltIn3D(in, s);
     builder->second(in, s);
     readBlocks(in, s);
     readProbes(in, s);

@@ -17,6 +17,8 @@ namespace emps {
 // Still water in a tank (hydrostatic scene): the bed load and level metrics.
 struct StillTank {
     double width = 0, depth = 0;  // m
+    double across = 1;            // m, the tank's inner extent in y (tank.depth, 3D); 2D: per metre
+    double bedArea() const { return width * across; }  // m^2 (2D: per metre of y)
 };
 
 // A water column released against the tank's left wall (dam break): the surge front.

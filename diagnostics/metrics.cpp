@@ -28,19 +28,27 @@ bool Metrics::samples(long step) const {
 
 bool Metrics::done() const { return jet_ && jet_->done(); }
 
+// Inside the middle half of the tank's bed: along x, and in 3D along y too.
+bool Metrics::overMiddleHalf(const Vec& x) const {
+    const StillTank& t = *scene_.stillTank;
+    bool inside = x[0] > 0.25 * t.width && x[0] < 0.75 * t.width;
+    if constexpr (kDim == 3) inside = inside && x[1] > 0.25 * t.across && x[1] < 0.75 * t.across;
+    return inside;
+}
+
 // Bottom pressure of the still tank: the mean pressure of the wall particles
 // of the first layer (centres at z = -d/2) over the middle half of the tank.
 // Averaging over many particles and the whole last half of the run removes the
 // acoustic sloshing of the weakly compressible column.
 double Metrics::bottomProbe(const Solver& s) const {
     const auto& p = s.particles();
-    const double d = scene_.res.spacing, w = scene_.stillTank->width;
+    const double d = scene_.res.spacing;
     double sum = 0.0;
     int n = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.kind[i] != Kind::Wall) continue;
         const Vec& x = p.pos[i];
-        if (std::abs(x[kUp] + 0.5 * d) < 0.25 * d && x[0] > 0.25 * w && x[0] < 0.75 * w) {
+        if (std::abs(x[kUp] + 0.5 * d) < 0.25 * d && overMiddleHalf(x)) {
             sum += p.pressure[i];
             ++n;
         }
@@ -48,9 +56,9 @@ double Metrics::bottomProbe(const Solver& s) const {
     return n ? sum / n : 0.0;
 }
 
-// Bed load per unit bed width (Pa): the vertical force that the fluid's pair
+// Bed load per unit bed area (Pa): the vertical force that the fluid's pair
 // terms exert on the particles of the tank bottom (z < 0), divided by the
-// tank width. It is the pressure a load cell under the bed would read, and it
+// tank's width (in 3D, by its width times its extent in y). It is the pressure a load cell under the bed would read, and it
 // is immune to the layer-by-layer pressure oscillation of particles in the
 // first wall row.
 double Metrics::bedLoad(const Solver& s) const {
@@ -60,7 +68,7 @@ double Metrics::bedLoad(const Solver& s) const {
     double fz = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.kind[i] != Kind::Fluid && p.pos[i][kUp] < 0.0) fz += f[i][kUp];
-    return -fz / scene_.stillTank->width;
+    return -fz / scene_.stillTank->bedArea();
 }
 
 namespace {
@@ -98,13 +106,13 @@ double Metrics::front(const Solver& s) const {
 // the particles) over the middle half of the tank.
 void Metrics::addProfile(const Solver& s) {
     const auto& p = s.particles();
-    const double d = scene_.res.spacing, w = scene_.stillTank->width;
+    const double d = scene_.res.spacing;
     const auto layers = static_cast<std::size_t>(std::ceil(scene_.geometry.open.hi[kUp] / d));
     profileSum_.resize(layers, 0.0);
     profileCount_.resize(layers, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec& x = p.pos[i];
-        if (p.kind[i] != Kind::Fluid || x[0] < 0.25 * w || x[0] > 0.75 * w || x[kUp] < 0) continue;
+        if (p.kind[i] != Kind::Fluid || !overMiddleHalf(x) || x[kUp] < 0) continue;
         const auto k = static_cast<std::size_t>(x[kUp] / d);
         if (k < layers) profileSum_[k] += p.pressure[i], profileCount_[k] += 1;
     }

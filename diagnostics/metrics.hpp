@@ -46,6 +46,7 @@ public:
     void restore(const nlohmann::json& j);
 
 private:
+    bool overMiddleHalf(const Vec& x) const;
     double bottomProbe(const Solver& s) const;
     double bedLoad(const Solver& s) const;
     double front(const Solver& s) const;

@@ -31,6 +31,18 @@ def face_xz(view, bounds):
     view.CameraParallelScale = 0.55 * max(height, width * SIZE[1] / (0.85 * SIZE[0]))
 
 
+def oblique(view, bounds):
+    """Looks down at a 3D scene from the front left, above it, z up, the
+    bounds in view."""
+    centre = [(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)]
+    size = max(bounds[2 * a + 1] - bounds[2 * a] for a in range(3))
+    view.CameraFocalPoint = centre
+    view.CameraPosition = [centre[0] - 1.5 * size, centre[1] - 2.5 * size, centre[2] + 1.5 * size]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraParallelProjection = 0
+    view.ResetCamera(False)
+
+
 def colour(display, name, low, high, title):
     pv.ColorBy(display, ("POINTS", name))
     lut = pv.GetColorTransferFunction(name)
@@ -68,6 +80,8 @@ def open_run(out):
     last = reader.TimestepValues[-1] if reader.TimestepValues else 0.0
     reader.UpdatePipeline(last)
     data = pv.servermanager.Fetch(reader)
+    if not data.IsA("vtkCompositeDataSet"):  # the particles alone: a run with no blocks and no mean flow
+        return reader, last, {"particles": reader}
     found = {}
     for index in range(data.GetNumberOfBlocks()):
         block = data.GetBlock(index)

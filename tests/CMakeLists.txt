@@ -13,6 +13,12 @@ if(TARGET emps_fluid3d)
   gtest_discover_tests(fluid_unit_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
 endif()
 
+# The scene builders and the still tank in 3D, on the 3D libraries, named 3d:...
+add_executable(unit_tests_3d unit/scene_3d_test.cpp)
+target_link_libraries(unit_tests_3d PRIVATE emps_cases3d GTest::gtest_main)
+target_compile_definitions(unit_tests_3d PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(unit_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
+
 add_executable(unit_tests unit/case_file_test.cpp unit/rigid_test.cpp unit/coupling_test.cpp unit/case_fuzz_test.cpp
                unit/cli_test.cpp unit/simulation_test.cpp unit/probes_test.cpp
                unit/eddies_test.cpp)
@@ -21,10 +27,12 @@ target_compile_definitions(unit_tests PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DI
 add_dependencies(unit_tests emps_cli)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
-# Tests that run cases find them (and tests/data) through EMPS_SOURCE_DIR.
+# Tests that run cases find them (and tests/data) through EMPS_SOURCE_DIR;
+# SUFFIX 3d links them to the 3D libraries.
 function(emps_case_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE emps_run fmt::fmt GTest::gtest_main)
+  cmake_parse_arguments(ARG "" "SUFFIX" "" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE emps_run${ARG_SUFFIX} fmt::fmt GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
@@ -36,6 +44,9 @@ gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTI
 # leaves the labels known_discrepancy and long out unless asked: ./emps test -L known_discrepancy
 gtest_discover_tests(validation_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "known:"
                      PROPERTIES LABELS known_discrepancy)
+
+emps_case_test(validation_tests_3d SUFFIX 3d validation/hydrostatic_3d_test.cpp)
+gtest_discover_tests(validation_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
 
 emps_case_test(regression_tests regression/regression_test.cpp regression/interrupt_test.cpp regression/restart_test.cpp)
 gtest_discover_tests(regression_tests PROPERTIES LABELS regression)

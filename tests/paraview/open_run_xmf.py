@@ -2,10 +2,10 @@
 ParaView.OpensRunXmf) and checks what the default views need: every frame
 a time step, one vertex cell per particle, the particle fields as point
 arrays, the points at (x, 0, z) with z up, velocity with 3 components (for
-Glyph), the ids as global ids; the blocks as one quadrilateral each where
+Glyph; a 3D run's points at (x, y, z)), the ids as global ids; the blocks as one quadrilateral each where
 their series puts them, with the fluid force on them; the mean-flow grid
 with its velocity. Renders the last frame coloured by pressure, blocks
-outlined, to DIR/paraview.png.
+outlined, to DIR/paraview.png (a 3D run seen from above, at an angle).
 
 Usage: pvpython open_run_xmf.py DIR   (DIR holds run.xmf and run.h5)
 """
@@ -17,7 +17,7 @@ import numpy
 from paraview import simple as pv
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
-from paraview_figures import face_xz, fetched, open_run, outline_blocks  # noqa: E402
+from paraview_figures import face_xz, fetched, oblique, open_run, outline_blocks  # noqa: E402
 
 out = os.path.abspath(sys.argv[1])
 with h5py.File(os.path.join(out, "run.h5"), "r") as f:
@@ -55,9 +55,10 @@ if velocity is None or velocity.GetNumberOfComponents() != 3:
     failures.append("velocity is not a 3-component vector")
 every = max(1, count // 50)
 points = [grid.GetPoint(i) for i in range(0, count, every)]
-expected = [(position[i][0], 0.0, position[i][-1]) for i in range(0, count, every)]
+three = position.shape[1] == 3  # a 3D run's points are its positions; a 2D run's are (x, 0, z)
+expected = [tuple(position[i]) if three else (position[i][0], 0.0, position[i][-1]) for i in range(0, count, every)]
 if any(max(abs(a - b) for a, b in zip(p, q)) > 1e-6 for p, q in zip(points, expected)):  # single precision
-    failures.append(f"points are not (x, 0, z): {points[:2]} against {expected[:2]}")
+    failures.append(f"points are not {'(x, y, z)' if three else '(x, 0, z)'}: {points[:2]} against {expected[:2]}")
 summary = [f"{len(times)} time steps, {grid.GetNumberOfPoints()} points, {grid.GetNumberOfCells()} cells"]
 
 # The blocks at the last time: a quadrilateral each, centred on the series'
@@ -104,7 +105,10 @@ pv.ColorBy(shown, ("POINTS", "pressure"))
 low, high = numpy.percentile(pressure, [1, 99])
 pv.GetColorTransferFunction("pressure").RescaleTransferFunction(float(low), float(max(high, low + 1.0)))
 outline_blocks(grids, view)
-face_xz(view, grid.GetBounds())
+if three:
+    oblique(view, grid.GetBounds())
+else:
+    face_xz(view, grid.GetBounds())
 pv.Render(view)
 pv.SaveScreenshot(os.path.join(out, "paraview.png"), view)
 print(", ".join(summary) + f"; arrays {sorted(arrays)}")

@@ -121,8 +121,10 @@ TEST(CaseFile, DimensionIsCheckedFirst) {
     EXPECT_EQ(errorOf(kTank, {"dimension=2"}), "");
     const std::string three = errorOf(kTank, {"dimension=3", "gravity=[0.0, 0.0, -9.81]"});
     EXPECT_NE(three.find("dimension"), std::string::npos) << three;
-    EXPECT_NE(three.find("-DEMPS_DIM=3"), std::string::npos) << three;
+    EXPECT_NE(three.find("emps_cli3d"), std::string::npos) << three;
     EXPECT_NE(errorOf(kTank, {"dimension=1"}).find("must be 2 or 3"), std::string::npos);
+    // The extent in y is a 3D key: in a 2D case it is refused by name, not ignored.
+    EXPECT_NE(errorOf(kTank, {"tank.depth=0.1"}).find("only a 3D case"), std::string::npos);
 }
 
 TEST(CaseFile, LoadOptionsAreCheckedByKey) {

@@ -54,6 +54,15 @@ TEST(CommandLine, GoodCaseChecksAndRuns) {
     EXPECT_TRUE(std::filesystem::exists(kDir / "out" / "summary.json"));
 }
 
+// A 3D case given to emps_cli runs in emps_cli3d, its neighbour: the same
+// command for either dimension; the 3D solver's own refusals come back.
+TEST(CommandLine, ThreeDimensionalCaseIsHandedToThe3DSolver) {
+    const Outcome ok = cli("check " + std::string(EMPS_SOURCE_DIR) + "/cases/3d/hydrostatic.toml");
+    EXPECT_EQ(ok.code, 0) << ok.text;
+    EXPECT_NE(ok.text.find("fluid 6750"), std::string::npos) << ok.text;  // 30 x 15 x 15 layers
+    expectRefused(checkEdited("gravity = [0.0, -9.81]", "dimension = 3\ngravity = [0.0, 0.0, -9.81]"), "tank.depth");
+}
+
 TEST(CommandLine, EachClassOfBadInputIsRefusedWithItsMessage) {
     expectRefused(cli("check /nonexistent/case.toml"), "/nonexistent/case.toml");
     expectRefused(checkEdited("end = 0.1", "end = = 0.1"), "line 9");

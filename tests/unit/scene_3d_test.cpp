@@ -1,0 +1,61 @@
+// The scene builders in 3D (linked to the 3D libraries, run as 3d:...): the
+// tank's box of walls, and the scenes and parts without a 3D layout refused.
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
+
+#include "cases/case_file.hpp"
+#include "cases/scene.hpp"
+
+using namespace emps;
+
+namespace {
+const std::string kCase = std::string(EMPS_SOURCE_DIR) + "/cases/3d/hydrostatic.toml";
+
+std::string errorOf(const std::string& path, const std::vector<std::string>& overrides) {
+    try {
+        buildScene(loadCaseTable(path, overrides));
+    } catch (const CaseError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+// The tank's water fills its inner box on the lattice, with a wall layer on
+// the floor and each of the four sides and none on top.
+TEST(Scene3D, TankIsABoxOfWallsAroundItsWater) {
+    const Scene s = buildScene(loadCaseTable(kCase, {}));
+    ASSERT_TRUE(s.stillTank);
+    EXPECT_EQ(s.particles.count(Kind::Fluid), 30u * 15u * 15u);  // 0.15 x 0.075 x 0.075 m at d = 5 mm
+    EXPECT_DOUBLE_EQ(s.stillTank->bedArea(), 0.15 * 0.075);
+    const double d = s.fluid.spacing;
+    Vec lo = Vec::Constant(1e9), hi = Vec::Constant(-1e9);
+    Vec wallLo = lo, wallHi = hi;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        const Vec& x = s.particles.pos[i];
+        if (s.particles.kind[i] == Kind::Fluid) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+        if (s.particles.kind[i] == Kind::Wall) wallLo = wallLo.cwiseMin(x), wallHi = wallHi.cwiseMax(x);
+    }
+    const Vec inner{0.15, 0.075, 0.075};
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(lo[a], 0.5 * d, 1e-12) << "axis " << a;
+        EXPECT_NEAR(hi[a], inner[a] - 0.5 * d, 1e-12) << "axis " << a;
+        EXPECT_LT(wallLo[a], 0.0) << "no wall below axis " << a;
+    }
+    EXPECT_GT(wallHi[0], 0.15);
+    EXPECT_GT(wallHi[1], 0.075);
+    EXPECT_LT(wallHi[2], 0.12);  // the walls end at their height: the top is open
+}
+
+TEST(Scene3D, WhatHasNo3DLayoutIsRefusedByKey) {
+    const std::string jet = std::string(EMPS_SOURCE_DIR) + "/cases/drop_jet.toml";
+    const std::string e = errorOf(jet, {"dimension=3", "gravity=[0.0, 0.0, -9.81]"});
+    EXPECT_NE(e.find("'drop_jet' has no 3D layout"), std::string::npos) << e;
+    const std::string b = errorOf(kCase, {"blocks=[{center=[0.05, 0.025, 0.02], size=[0.02, 0.02, 0.02], density=2400.0, "
+                                          "friction=0.6}]"});
+    EXPECT_NE(b.find("3D cases take no blocks yet"), std::string::npos) << b;
+    // And a 2D case in the 3D solver names the one that runs it.
+    const std::string two = errorOf(std::string(EMPS_SOURCE_DIR) + "/cases/hydrostatic.toml", {});
+    EXPECT_NE(two.find("emps_cli runs it"), std::string::npos) << two;
+}
