@@ -59,7 +59,12 @@ nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, double 
         double maxDisp = 0, maxRot = 0, turned = 0, previous = spec.angle;
         nlohmann::json firstMotion = nullptr;
         std::vector<double> rows;
+        // The mean position over the last half of the run (a floating block's bob averaged out).
+        const double half = 0.5 * h.back().t;
+        Vec meanSum = Vec::Zero();
+        long meanCount = 0;
         for (const auto& s : h) {
+            if (s.t >= half) meanSum += s.center, ++meanCount;
             // Bullet's angle wraps at +-pi; the rotation of a tumbling block goes on (samples less than
             // half a turn apart).
             turned += std::remainder(s.angle - previous, 2 * M_PI);
@@ -73,10 +78,12 @@ nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, double 
                                      s.approach, s.top});
         }
         const auto& last = h.back();
+        const Vec mean = meanSum / static_cast<double>(meanCount);
         const double size = spec.size.minCoeff();
         list.push_back({{"id", b},
                         {"initial", {spec.center[0], spec.center[kUp], spec.angle}},
                         {"final", {last.center[0], last.center[kUp], last.angle}},
+                        {"mean_position", std::vector<double>(mean.data(), mean.data() + kDim)},
                         {"max_displacement", maxDisp},
                         {"max_rotation", maxRot},
                         {"first_motion_time", firstMotion},

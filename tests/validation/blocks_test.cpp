@@ -9,16 +9,11 @@
 using namespace emps;
 
 namespace {
-// Draft = water level - bottom of the block, both averaged over the last half.
+// Draft = water level - bottom of the block, both averaged over the last
+// half (the block's mean_position: [x, z], over the last half of the run).
 double draft(const RunResult& r) {
-    const auto& z = r.series.at("block0_z");
-    double sum = 0;
-    int n = 0;
-    const double t1 = z.back()[0];
-    for (const auto& [t, v] : z)
-        if (t >= 0.5 * t1) sum += v, ++n;
     const double height = 0.05;
-    return r.summary["water_level"].get<double>() - (sum / n - 0.5 * height);
+    return r.summary["water_level"].get<double>() - (r.summary["blocks"][0]["mean_position"][1].get<double>() - 0.5 * height);
 }
 }  // namespace
 
