@@ -45,7 +45,10 @@ gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTI
 gtest_discover_tests(validation_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "known:"
                      PROPERTIES LABELS known_discrepancy)
 
-emps_case_test(validation_tests_3d SUFFIX 3d validation/hydrostatic_3d_test.cpp)
+emps_case_test(validation_tests_3d SUFFIX 3d validation/hydrostatic_3d_test.cpp validation/dam_break_3d_test.cpp)
+# The 3D dam break is compared with the 2D solver's run of the same case.
+target_compile_definitions(validation_tests_3d PRIVATE EMPS_CLI="$<TARGET_FILE:emps_cli>")
+add_dependencies(validation_tests_3d emps_cli)
 gtest_discover_tests(validation_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
 
 emps_case_test(regression_tests regression/regression_test.cpp regression/interrupt_test.cpp regression/restart_test.cpp)
