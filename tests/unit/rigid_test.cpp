@@ -1,4 +1,4 @@
-// The Bullet wrapper: planar dynamics, resting contact, Coulomb friction.
+// The Bullet wrapper: planar dynamics (World) and six degrees of freedom (World3), resting contact, Coulomb friction.
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -91,4 +91,57 @@ TEST(Rigid, SubstepsHoldTheLoadAndRefineTheStep) {
         EXPECT_NEAR(s.center.x(), a.x() * dt * dt * k, 1e-12) << n;
         EXPECT_NEAR(s.center.y(), a.y() * dt * dt * k, 1e-12) << n;
     }
+}
+
+// World3: the same bodies in space, all six degrees of freedom.
+TEST(Rigid3, FreeBodyFollowsNewtonInSpace) {
+    World3 w(Vec3(0, 0, 0));
+    const Vec3 size(0.04, 0.03, 0.02);
+    const int b = w.addBox({Vec3(0, 0, 0), size, Quat::Identity(), 2300, 0.5});
+    const double m = 2300 * size.prod();
+    EXPECT_NEAR(w.mass(b), m, 1e-12);
+    const Vec3 f(0.3, -0.1, -0.2), tq(2e-5, 0, 0);  // a torque about x: I_x = m (b^2 + c^2) / 12
+    const double ix = m * (size.y() * size.y() + size.z() * size.z()) / 12;
+    w.setLoad(b, f, tq);
+    const double t = 0.1;
+    for (int k = 0; k < 100; ++k) w.step(t / 100, 1);
+    const State3 s = w.state(b);
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(s.velocity[a], f[a] / m * t, 1e-9) << a;
+        EXPECT_NEAR(s.center[a], f[a] / m * t * t / 2, 0.02 * std::abs(f[a] / m * t * t / 2)) << a;
+    }
+    EXPECT_NEAR(s.angularVelocity.x(), tq.x() / ix * t, 1e-6 * tq.x() / ix * t);
+    EXPECT_NEAR(s.angularVelocity.y(), 0.0, 1e-12);
+    // The turn about x: the quaternion's angle, its axis x.
+    const Eigen::AngleAxisd turn(s.orientation);
+    EXPECT_NEAR(turn.angle(), tq.x() / ix * t * t / 2, 0.02 * tq.x() / ix * t * t / 2);
+    EXPECT_NEAR(std::abs(turn.axis().x()), 1.0, 1e-9);
+}
+
+TEST(Rigid3, BlockAtRestStaysAtRestAndSlidesAcrossAboveTheFrictionAngle) {
+    // A 4 x 3 x 2 cm block on a fixed bed whose top is z = 0; gravity tilted
+    // by alpha in y: a slope across the flow.
+    auto slide = [](double alphaDeg, double mu) {
+        const double a = alphaDeg * M_PI / 180;
+        World3 w(Vec3(0, 9.81 * std::sin(a), -9.81 * std::cos(a)));
+        w.addBox({Vec3(0, 0, -0.05), Vec3(2, 2, 0.1), Quat::Identity(), 0, 1.0});
+        const int b = w.addBox({Vec3(0, 0, 0.01), Vec3(0.04, 0.03, 0.02), Quat::Identity(), 2300, mu});
+        double maxMove = 0;
+        for (int k = 0; k < 5000; ++k) {  // 0.5 s at the fluid's 1e-4 s
+            w.step(1e-4, 1);
+            maxMove = std::max(maxMove, (w.state(b).center - Vec3(0, 0, 0.01)).norm());
+        }
+        EXPECT_TRUE(w.inContact(b));
+        return std::make_pair(maxMove, w.state(b));
+    };
+    const double still = slide(0, 0.6).first;
+    EXPECT_LT(still, 1e-4);  // as the planar block: within Bullet's 1 mm margin's settling
+    // tan 30 deg = 0.577: mu 0.7 holds it, mu 0.3 lets it slide along +y by
+    // g (sin a - mu cos a) t^2 / 2 = 0.28 m over 0.5 s.
+    EXPECT_LT(slide(30, 0.7).first, 1e-3);
+    const auto [moved, s] = slide(30, 0.3);
+    const double expected = 9.81 * (std::sin(M_PI / 6) - 0.3 * std::cos(M_PI / 6)) * 0.25 / 2;
+    EXPECT_NEAR(s.center.y(), expected, 0.05 * expected);
+    EXPECT_NEAR(s.center.x(), 0.0, 1e-6);
+    EXPECT_LT(Eigen::AngleAxisd(s.orientation).angle(), 1e-3);  // it slides, it does not tip
 }
