@@ -1,6 +1,7 @@
 // The end-of-run arrays in forms ParaView draws beside the particles: the
 // mean-flow grid as a structured grid of (u, 0, w) vectors, and the blocks
-// as quadrilaterals at every sample of their series (README, "Output").
+// as quadrilaterals (3D: hexahedra) at every sample of their series
+// (README, "Output").
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
@@ -58,9 +59,39 @@ void FrameWriter::writeMeanFlowView(const NamedArray& u, const NamedArray& w, co
     meanFlow_ = {nz, nx};
 }
 
+namespace {
+// A block's corners in the world at a series row: 2D the rectangle's four
+// (counter-clockwise, as (x, 0, z)), 3D the box's eight in VTK's hexahedron
+// order; and its fluid force, as (fx, 0, fz) in 2D.
+void blockCorners(const double* row, const Vec& size, float* corners, float* force) {
+    if constexpr (kDim == 3) {
+        const rigid::Quat q(row[4], row[5], row[6], row[7]);
+        const double sx[8] = {-1, 1, 1, -1, -1, 1, 1, -1}, sy[8] = {-1, -1, 1, 1, -1, -1, 1, 1},
+                     sz[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+        for (int k = 0; k < 8; ++k) {
+            const rigid::Vec3 c = rigid::Vec3(row[1], row[2], row[3]) +
+                                  q * rigid::Vec3(0.5 * sx[k] * size[0], 0.5 * sy[k] * size[1], 0.5 * sz[k] * size[2]);
+            for (int a = 0; a < 3; ++a) corners[3 * k + a] = static_cast<float>(c[a]);
+        }
+        for (int a = 0; a < 3; ++a) force[a] = static_cast<float>(row[14 + a]);
+    } else {
+        const double c = std::cos(row[3]), s = std::sin(row[3]);  // t, x, z, angle, ..., fx, fz
+        const double hx = 0.5 * size[0], hz = 0.5 * size[kUp];
+        const double dx[4] = {-hx, hx, hx, -hx}, dz[4] = {-hz, -hz, hz, hz};
+        for (int q = 0; q < 4; ++q) {
+            corners[3 * q] = static_cast<float>(row[1] + c * dx[q] - s * dz[q]);
+            corners[3 * q + 2] = static_cast<float>(row[2] + s * dx[q] + c * dz[q]);
+        }
+        force[0] = static_cast<float>(row[7]);
+        force[2] = static_cast<float>(row[8]);
+    }
+}
+constexpr std::size_t kCorners = kDim == 3 ? 8 : 4;
+}  // namespace
+
 void FrameWriter::writeBlockViews(const std::vector<const NamedArray*>& series, const std::vector<Vec>& blockSizes) {
     const std::size_t nb = series.size(), samples = series[0]->rows, cols = kBlockSeriesColumns;
-    std::vector<std::int32_t> quads(4 * nb), ids(nb);
+    std::vector<std::int32_t> quads(kCorners * nb), ids(nb);
     std::iota(quads.begin(), quads.end(), 0);
     std::iota(ids.begin(), ids.end(), 0);
     h5::group(file_, "block_outlines");
@@ -71,21 +102,11 @@ void FrameWriter::writeBlockViews(const std::vector<const NamedArray*>& series, 
     blockTimes_.clear();
     blockCount_ = nb;
     for (std::size_t k = 0; k < samples; ++k) {
-        std::vector<float> corners(12 * nb), force(3 * nb);
-        for (std::size_t b = 0; b < nb; ++b) {
-            const double* row = series[b]->data.data() + k * cols;  // t, x, z, angle, ..., fx, fz
-            const double c = std::cos(row[3]), s = std::sin(row[3]);
-            const double hx = 0.5 * blockSizes[b][0], hz = 0.5 * blockSizes[b][kUp];
-            const double dx[4] = {-hx, hx, hx, -hx}, dz[4] = {-hz, -hz, hz, hz};
-            for (int q = 0; q < 4; ++q) {
-                corners[12 * b + 3 * q] = static_cast<float>(row[1] + c * dx[q] - s * dz[q]);
-                corners[12 * b + 3 * q + 2] = static_cast<float>(row[2] + s * dx[q] + c * dz[q]);
-            }
-            force[3 * b] = static_cast<float>(row[7]);
-            force[3 * b + 2] = static_cast<float>(row[8]);
-        }
+        std::vector<float> corners(3 * kCorners * nb), force(3 * nb);
+        for (std::size_t b = 0; b < nb; ++b)
+            blockCorners(series[b]->data.data() + k * cols, blockSizes[b], &corners[3 * kCorners * b], &force[3 * b]);
         writeFloats(file_, fmt::format("block_outlines/corners/{:06d}", k), corners, 3, "m");
-        writeFloats(file_, fmt::format("block_outlines/force/{:06d}", k), force, 3, "N/m");
+        writeFloats(file_, fmt::format("block_outlines/force/{:06d}", k), force, 3, kDim == 3 ? "N" : "N/m");
         blockTimes_.push_back(series[0]->data[k * cols]);
     }
 }
@@ -101,7 +122,7 @@ std::string attribute(const char* name, const char* kind, const char* centre, co
 }
 }  // namespace
 
-// The blocks (quadrilaterals at their sample times) and the mean-flow grid,
+// The blocks (quadrilaterals, 3D hexahedra, at their sample times) and the mean-flow grid,
 // once the run's end has written them.
 void FrameWriter::writeXdmfViews(fmt::ostream& out) const {
     const std::size_t nb = blockCount_;
@@ -110,10 +131,11 @@ void FrameWriter::writeXdmfViews(fmt::ostream& out) const {
         out.print("<Grid Name=\"blocks\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
         for (std::size_t k = 0; k < blockTimes_.size(); ++k) {
             out.print("<Grid Name=\"blocks{}\" GridType=\"Uniform\">\n<Time Value=\"{:.9g}\"/>\n", k, blockTimes_[k]);
-            out.print("<Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"{}\">\n{}\n</Topology>\n", nb,
-                      item(fmt::format("{} 4", nb), "Int", "/block_outlines/quads"));
+            out.print("<Topology TopologyType=\"{}\" NumberOfElements=\"{}\">\n{}\n</Topology>\n",
+                      kDim == 3 ? "Hexahedron" : "Quadrilateral", nb,
+                      item(fmt::format("{} {}", nb, kCorners), "Int", "/block_outlines/quads"));
             out.print("<Geometry GeometryType=\"XYZ\">\n{}\n</Geometry>\n",
-                      item(fmt::format("{} 3", 4 * nb), "Float", fmt::format("/block_outlines/corners/{:06d}", k)));
+                      item(fmt::format("{} 3", kCorners * nb), "Float", fmt::format("/block_outlines/corners/{:06d}", k)));
             out.print("{}", attribute("block", "Scalar", "Cell", item(fmt::format("{}", nb), "Int", "/block_outlines/id")));
             out.print("{}", attribute("fluid_force", "Vector", "Cell", item(nb3, "Float", fmt::format("/block_outlines/force/{:06d}", k))));
             out.print("</Grid>\n");

@@ -39,14 +39,14 @@ void readDimension(const CaseReader& in) {
                                          dim == 3 ? "emps_cli3d" : "emps_cli"));
 }
 
-// The scenes and parts that have a 3D layout so far (issue 21): the tanks.
+// The scenes and parts that have a 3D layout so far (issue 21): the tanks,
+// with blocks placed one by one.
 void checkBuiltIn3D(const CaseReader& in, const Scene& s) {
     if constexpr (kDim == 3) {
         if (s.type != "hydrostatic" && s.type != "dam_break")
             in.fail("scene", fmt::format("'{}' has no 3D layout yet (3D scenes: hydrostatic, dam_break)", s.type));
-        if (in.arrayLength("blocks") > 0 || in.arrayLength("block_layers") > 0)
-            in.fail(in.arrayLength("blocks") > 0 ? "blocks" : "block_layers",
-                    "3D cases take no blocks yet: the rigid bodies move in the x-z plane only");
+        if (in.arrayLength("block_layers") > 0)
+            in.fail("block_layers", "has no 3D layout yet: place a 3D case's blocks one by one ([[blocks]])");
     }
 }
 
@@ -143,6 +143,35 @@ void checkLimits(const CaseReader& in, const Scene& s) {
                                                "(the paper's is 0.2)", s.velocityScale, f.soundSpeed, mach, kMaxMach));
 }
 
+// A block's orientation: `angle` (rad, counter-clockwise in the x-z plane)
+// in 2D; `orientation`, a unit quaternion [w, x, y, z], in 3D.
+Orientation readOrientation(const CaseReader& in, const std::string& k) {
+#if EMPS_DIM == 3
+    if (in.has(k + "angle")) in.fail(k + "angle", "is the 2D block's angle: a 3D block takes orientation = [w, x, y, z]");
+    if (!in.has(k + "orientation")) return upright();
+    const auto q = in.numbers(k + "orientation");
+    if (q.size() != 4) in.fail(k + "orientation", fmt::format("must be a quaternion [w, x, y, z] (got {} numbers)", q.size()));
+    const rigid::Quat o(q[0], q[1], q[2], q[3]);
+    if (std::abs(o.norm() - 1.0) > 1e-6)
+        in.fail(k + "orientation", fmt::format("must be a unit quaternion (|q| = {:.6g}; normalised: [{:.6g}, {:.6g}, {:.6g}, "
+                                               "{:.6g}])", o.norm(), q[0] / o.norm(), q[1] / o.norm(), q[2] / o.norm(),
+                                               q[3] / o.norm()));
+    return o.normalized();
+#else
+    return in.number(k + "angle", 0.0);
+#endif
+}
+
+// A block's half extents in the world (its rotated box's bounding box).
+Vec halfBounds(const BlockSpec& b) {
+#if EMPS_DIM == 3
+    return 0.5 * (b.angle.toRotationMatrix().cwiseAbs() * b.size);
+#else
+    const double c = std::abs(std::cos(b.angle)), sn = std::abs(std::sin(b.angle));
+    return planar(0.5 * (c * b.size[0] + sn * b.size[kUp]), 0.5 * (sn * b.size[0] + c * b.size[kUp]));
+#endif
+}
+
 // [[blocks]] and [rigid]: rigid blocks in any scene. The [rigid] keys are
 // read (and checked) also without blocks, so a case may keep them.
 void readBlocks(const CaseReader& in, Scene& s) {
@@ -155,7 +184,7 @@ void readBlocks(const CaseReader& in, Scene& s) {
         spec.size = in.vec(k + "size");
         if (!(spec.size.minCoeff() >= 2 * s.fluid.spacing))
             in.fail(k + "size", "each side must hold at least two particle spacings");
-        spec.angle = in.number(k + "angle", 0.0);
+        spec.angle = readOrientation(in, k);
         spec.density = in.positive(k + "density");
         spec.friction = in.nonNegative(k + "friction");
         if (in.has(k + "tow_velocity")) spec.tow = in.vec(k + "tow_velocity");
@@ -194,10 +223,7 @@ void readBlocks(const CaseReader& in, Scene& s) {
     r.dislodgedAngle = in.positive("rigid.dislodged_angle", r.dislodgedAngle);
     // Blocks may touch but not overlap each other or the solids (bounding boxes).
     auto bounds = [](const BlockSpec& b) {
-        const double c = std::abs(std::cos(b.angle)), sn = std::abs(std::sin(b.angle));
-        Vec half = Vec::Zero();
-        half[0] = 0.5 * (c * b.size[0] + sn * b.size[kUp]);
-        half[kUp] = 0.5 * (sn * b.size[0] + c * b.size[kUp]);
+        const Vec half = halfBounds(b);
         return Box{b.center - half, b.center + half};
     };
     auto overlap = [](const Box& a, const Box& b) {
@@ -413,8 +439,9 @@ std::string describe(const Scene& s) {
     o << fmt::format("steps              {}\n", static_cast<long>(std::llround(s.endTime / f.dt)));
     for (std::size_t b = 0; s.rigid && b < s.rigid->blocks.size(); ++b) {
         const auto& k = s.rigid->blocks[b];
-        o << fmt::format("block {}            mass {:.4g} kg/m, relative submerged density {:.3f}, smallest side {:.3g} d\n",
-                         b, k.density * k.size[0] * k.size[kUp], k.density / f.density - 1.0, k.size.minCoeff() / f.spacing);
+        o << fmt::format("block {}            mass {:.4g} {}, relative submerged density {:.3f}, smallest side {:.3g} d\n",
+                         b, k.density * k.size.prod(), kDim == 3 ? "kg" : "kg/m", k.density / f.density - 1.0,
+                         k.size.minCoeff() / f.spacing);
     }
     if (const std::string w = underResolvedBlocks(s); !w.empty()) o << "warning            " << w << "\n";
     return o.str();

@@ -3,47 +3,142 @@
 namespace emps {
 
 namespace {
-nlohmann::json toJson(const rigid::State& s) {
-    return {s.center.x(), s.center.y(), s.angle, s.velocity.x(), s.velocity.y(), s.angularVelocity};
+// Flat rows of numbers: a vector's kDim components, an orientation (2D: the
+// angle; 3D: the quaternion w, x, y, z), a spin (2D: one number; 3D: three).
+void put(nlohmann::json& row, const Vec& v) {
+    for (int a = 0; a < kDim; ++a) row.push_back(v[a]);
+}
+#if EMPS_DIM == 3
+void put(nlohmann::json& row, const Orientation& o) { row.insert(row.end(), {o.w(), o.x(), o.y(), o.z()}); }
+void putSpin(nlohmann::json& row, const Spin& w) { row.insert(row.end(), {w.x(), w.y(), w.z()}); }
+nlohmann::json spinJson(const Spin& w) { return {w.x(), w.y(), w.z()}; }
+Spin spinFrom(const nlohmann::json& w) { return {w[0].get<double>(), w[1].get<double>(), w[2].get<double>()}; }
+#else
+void put(nlohmann::json& row, const Orientation& o) { row.push_back(o); }
+void putSpin(nlohmann::json& row, const Spin& w) { row.push_back(w); }
+nlohmann::json spinJson(const Spin& w) { return w; }
+Spin spinFrom(const nlohmann::json& w) { return w.get<double>(); }
+#endif
+// Reads the same back from row, from index k on (advanced).
+struct Reader {
+    const nlohmann::json& row;
+    std::size_t k = 0;
+    double number() { return row.at(k++).get<double>(); }
+    Vec vec() {
+        Vec v;
+        for (int a = 0; a < kDim; ++a) v[a] = number();
+        return v;
+    }
+    Orientation orientation() {
+#if EMPS_DIM == 3
+        const double w = number(), x = number(), y = number(), z = number();
+        return {w, x, y, z};
+#else
+        return number();
+#endif
+    }
+    Spin spin() {
+#if EMPS_DIM == 3
+        const double x = number(), y = number(), z = number();
+        return {x, y, z};
+#else
+        return number();
+#endif
+    }
+};
+
+nlohmann::json toJson(const RigidState& s) {
+#if EMPS_DIM == 3
+    nlohmann::json row = nlohmann::json::array();
+    put(row, Vec(s.center));
+    put(row, s.orientation);
+    put(row, Vec(s.velocity));
+#else
+    nlohmann::json row = {s.center.x(), s.center.y(), s.angle, s.velocity.x(), s.velocity.y()};
+#endif
+    putSpin(row, s.angularVelocity);
+    return row;
+}
+
+RigidState fromJson(const nlohmann::json& b) {
+    Reader r{b};
+    const Vec c = r.vec();
+    const Orientation o = r.orientation();
+    const Vec v = r.vec();
+#if EMPS_DIM == 3
+    return {c, o, v, r.spin()};
+#else
+    return {rigid::Vec2(c[0], c[kUp]), o, rigid::Vec2(v[0], v[kUp]), r.spin()};
+#endif
+}
+
+nlohmann::json spins(const std::vector<Spin>& v) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Spin& w : v) out.push_back(spinJson(w));
+    return out;
+}
+std::vector<Spin> spinsFrom(const nlohmann::json& j) {
+    std::vector<Spin> out;
+    for (const auto& w : j) out.push_back(spinFrom(w));
+    return out;
+}
+nlohmann::json vecs(const std::vector<Vec>& v) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Vec& f : v) {
+        nlohmann::json row = nlohmann::json::array();
+        put(row, f);
+        out.push_back(row);
+    }
+    return out;
+}
+std::vector<Vec> vecsFrom(const nlohmann::json& j) {
+    std::vector<Vec> out;
+    for (const auto& f : j) out.push_back(Reader{f}.vec());
+    return out;
 }
 }  // namespace
 
 nlohmann::json blocksToJson(const BlockCoupling::State& s) {
-    nlohmann::json bodies = nlohmann::json::array(), force = nlohmann::json::array(), history = nlohmann::json::array(),
-                   applied = nlohmann::json::array();
+    nlohmann::json bodies = nlohmann::json::array(), history = nlohmann::json::array();
     for (const auto& b : s.bodies) bodies.push_back(toJson(b));
-    for (const auto& f : s.force) force.push_back({f[0], f[kUp]});
-    for (const auto& f : s.appliedForce) applied.push_back({f[0], f[kUp]});
     for (const auto& h : s.history) {
         nlohmann::json rows = nlohmann::json::array();
-        for (const auto& r : h)
-            rows.push_back({r.t, r.center[0], r.center[kUp], r.angle, r.velocity[0], r.velocity[kUp], r.angularVelocity,
-                            r.force[0], r.force[kUp], r.torque, r.contact, numberOrNull(r.approach), numberOrNull(r.top)});
+        for (const auto& r : h) {
+            nlohmann::json row = {r.t};
+            put(row, r.center);
+            put(row, r.angle);
+            put(row, r.velocity);
+            putSpin(row, r.angularVelocity);
+            put(row, r.force);
+            putSpin(row, r.torque);
+            row.insert(row.end(), {nlohmann::json(r.contact), numberOrNull(r.approach), numberOrNull(r.top)});
+            rows.push_back(row);
+        }
         history.push_back(rows);
     }
-    return {{"bodies", bodies},  {"force", force},     {"torque", s.torque},
-            {"history", history}, {"applied_force", applied}, {"applied_torque", s.appliedTorque}};
+    return {{"bodies", bodies},  {"force", vecs(s.force)}, {"torque", spins(s.torque)},
+            {"history", history}, {"applied_force", vecs(s.appliedForce)}, {"applied_torque", spins(s.appliedTorque)}};
 }
 
 BlockCoupling::State blocksFromJson(const nlohmann::json& j) {
     BlockCoupling::State s;
-    for (const auto& b : j.at("bodies"))
-        s.bodies.push_back({rigid::Vec2(b[0], b[1]), b[2].get<double>(), rigid::Vec2(b[3], b[4]), b[5].get<double>()});
-    for (const auto& f : j.at("force")) s.force.push_back(planar(f[0], f[1]));
-    j.at("torque").get_to(s.torque);
+    for (const auto& b : j.at("bodies")) s.bodies.push_back(fromJson(b));
+    s.force = vecsFrom(j.at("force"));
+    s.torque = spinsFrom(j.at("torque"));
     if (j.contains("applied_force")) {
-        for (const auto& f : j.at("applied_force")) s.appliedForce.push_back(planar(f[0], f[1]));
-        j.at("applied_torque").get_to(s.appliedTorque);
+        s.appliedForce = vecsFrom(j.at("applied_force"));
+        s.appliedTorque = spinsFrom(j.at("applied_torque"));
     }
     for (const auto& h : j.at("history")) {
         s.history.emplace_back();
-        for (const auto& r : h) {
-            BlockSample b{r[0], planar(r[1], r[2]), r[3].get<double>(), planar(r[4], r[5]), r[6].get<double>(),
-                          planar(r[7], r[8]), r[9].get<double>(), r[10].get<bool>()};
-            // NaN (no water) is written as null; checkpoints before the velocities have 11 columns.
-            if (r.size() > 12) {
-                if (r[11].is_number()) b.approach = r[11];
-                if (r[12].is_number()) b.top = r[12];
+        for (const auto& row : h) {
+            Reader r{row};
+            BlockSample b{r.number(), r.vec(), r.orientation(), r.vec(), r.spin(), r.vec(), r.spin(), false};
+            b.contact = row.at(r.k++).get<bool>();
+            // NaN (no water) is written as null; checkpoints before the velocities lack the last two.
+            if (row.size() > r.k + 1) {
+                if (row[r.k].is_number()) b.approach = row[r.k];
+                if (row[r.k + 1].is_number()) b.top = row[r.k + 1];
             }
             s.history.back().push_back(b);
         }

@@ -3,8 +3,11 @@
 // Each block is a set of Kind::Block particles that move rigidly with it; the
 // fluid's pair forces on them, summed per block about its centre of mass, are
 // the load Bullet integrates, and Bullet's new pose moves the particles.
+// In 2D the blocks move in the x-z plane (rigid::World); in 3D with six
+// degrees of freedom (rigid::World3).
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "fluid/particles.hpp"
@@ -13,10 +16,26 @@
 
 namespace emps {
 
+using RigidWorld = std::conditional_t<kDim == 3, rigid::World3, rigid::World>;
+using RigidState = std::conditional_t<kDim == 3, rigid::State3, rigid::State>;
+// A block's orientation: its angle in the x-z plane, rad, counter-clockwise
+// (2D), or the unit quaternion that turns its own frame into the world's (3D).
+using Orientation = std::conditional_t<kDim == 3, rigid::Quat, double>;
+// An angular velocity (rad/s) or a torque: about the out-of-plane axis,
+// counter-clockwise in the x-z plane (2D, per metre of width), or a vector (3D).
+using Spin = std::conditional_t<kDim == 3, rigid::Vec3, double>;
+#if EMPS_DIM == 3
+inline Orientation upright() { return rigid::Quat::Identity(); }
+inline Spin noSpin() { return rigid::Vec3::Zero(); }
+#else
+inline Orientation upright() { return 0.0; }
+inline Spin noSpin() { return 0.0; }
+#endif
+
 struct BlockSpec {
     Vec center;             // m
-    Vec size;               // width, height, m
-    double angle = 0;       // rad
+    Vec size;               // along the block's own axes (width, height in 2D), m
+    Orientation angle = upright();
     double density = 2300;  // kg/m^3
     double friction = 0.6;
     // While held (before the release time), a towed block moves at this
@@ -31,11 +50,11 @@ bool insideBlock(const BlockSpec& b, const Vec& p);
 struct BlockSample {
     double t;
     Vec center;
-    double angle;
+    Orientation angle;
     Vec velocity;
-    double angularVelocity;
-    Vec force;      // fluid force, N/m
-    double torque;  // fluid torque about the centre of mass, N m/m
+    Spin angularVelocity;
+    Vec force;    // fluid force, N/m (3D: N)
+    Spin torque;  // fluid torque about the centre of mass, N m/m (3D: N m)
     bool contact;
     // The water's mean streamwise velocity (m/s) over the block's height in a
     // column 2 d wide one block length upstream of its upstream face, and
@@ -99,12 +118,12 @@ public:
 
     // What a checkpoint holds beyond the particles (whose positions follow the bodies).
     struct State {
-        std::vector<rigid::State> bodies;
+        std::vector<RigidState> bodies;
         std::vector<Vec> force;
-        std::vector<double> torque;
+        std::vector<Spin> torque;
         std::vector<std::vector<BlockSample>> history;
         std::vector<Vec> appliedForce;  // the filtered load (equal to force without a filter)
-        std::vector<double> appliedTorque;
+        std::vector<Spin> appliedTorque;
     };
     State state() const;
     void restore(const State& s);
@@ -112,28 +131,32 @@ public:
 private:
     void place(Particles& p) const;
     void tow(Particles& p, double dt);
-    // Per block: the top of the solid under its centre, its extent in x, and
-    // whether it rests flat on that solid (its base within d/2, tilted < 0.1 rad).
+    // Per block: the top of the solid under its centre, its extent in x
+    // (and in y, 3D), and whether it rests flat on that solid (its base
+    // within d/2, tilted < 0.1 rad).
     struct Resting {
-        std::vector<double> bed, left, right;
+        std::vector<double> bed, left, right, front, back;
         std::vector<std::uint8_t> sealed;
     };
-    Resting resting(const std::vector<rigid::State>& st) const;
-    void addUplift(const Particles& p, const std::vector<rigid::State>& st, const Resting& r);
-    void addSurfaceLoad(const Particles& p, const std::vector<rigid::State>& st, const std::vector<std::uint8_t>& sealed);
+    std::vector<RigidState> states() const;
+    Resting resting(const std::vector<RigidState>& st) const;
+    void addUplift(const Particles& p, const std::vector<RigidState>& st, const Resting& r);
+    void addSurfaceLoad(const Particles& p, const std::vector<RigidState>& st, const std::vector<std::uint8_t>& sealed);
 
     std::vector<BlockSpec> specs_;
     double d_;
     int substeps_;
-    std::unique_ptr<rigid::World> world_;
+    std::unique_ptr<RigidWorld> world_;
     std::vector<int> bodies_;
     std::vector<std::vector<Vec>> local_;  // particle offsets in each block's frame
-    std::vector<std::vector<std::uint8_t>> faces_;  // per particle: the faces it lies on (bits: -x, +x, -z, +z)
+    // Per particle: the faces it lies on, bits 2a and 2a + 1 for the low and
+    // high face along the block's axis a (2D: -x, +x, -z, +z).
+    std::vector<std::vector<std::uint8_t>> faces_;
     std::vector<std::int64_t> firstId_;
     std::vector<Vec> force_;
-    std::vector<double> torque_;
+    std::vector<Spin> torque_;
     std::vector<Vec> applied_;
-    std::vector<double> appliedTorque_;
+    std::vector<Spin> appliedTorque_;
     std::vector<std::vector<BlockSample>> history_;
     std::vector<Box> fixed_;
     bool uplift_ = false, surface_ = false;

@@ -27,6 +27,9 @@ void addIndicators(nlohmann::json& j, const BlockSpec& spec, const std::vector<B
                    double rho, double g) {
     Stat approach, top, drag, lift;
     const double buoyancy = rho * g * spec.size.prod();
+    // The areas the coefficients divide by: per metre of width in 2D.
+    double frontal = spec.size[kUp], plan = spec.size[0];
+    if (kDim == 3) frontal *= spec.size[1], plan *= spec.size[1];
     for (const auto& s : h)
         if (s.t >= t0 - 1e-9 && s.t <= t1 + 1e-9) {
             approach.add(s.approach), top.add(s.top), drag.add(s.force[0]), lift.add(s.force[kUp] - buoyancy);
@@ -44,9 +47,42 @@ void addIndicators(nlohmann::json& j, const BlockSpec& spec, const std::vector<B
     j["peak_drag"] = numberOrNull(drag.n ? drag.peak : NAN);
     j["mean_lift"] = numberOrNull(lift.mean());
     j["peak_lift"] = numberOrNull(lift.n ? lift.peak : NAN);
-    j["drag_coefficient"] = numberOrNull(q > 0 ? drag.mean() / (q * spec.size[kUp]) : NAN);
-    j["lift_coefficient"] = numberOrNull(q > 0 ? lift.mean() / (q * spec.size[0]) : NAN);
+    j["drag_coefficient"] = numberOrNull(q > 0 ? drag.mean() / (q * frontal) : NAN);
+    j["lift_coefficient"] = numberOrNull(q > 0 ? lift.mean() / (q * plan) : NAN);
 }
+
+std::vector<double> components(const Vec& v) { return {v.data(), v.data() + kDim}; }
+
+#if EMPS_DIM == 3
+std::vector<double> components(const Orientation& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+std::vector<double> spinComponents(const Spin& w) { return {w.x(), w.y(), w.z()}; }
+// The turn from the initial orientation, rad: the angle of the rotation
+// between them, about whatever axis.
+double turnFrom(const Orientation& initial, const Orientation& now) {
+    return Eigen::AngleAxisd(initial.conjugate() * now).angle();
+}
+#else
+std::vector<double> components(const Orientation& a) { return {a}; }
+std::vector<double> spinComponents(const Spin& w) { return {w}; }
+double turnFrom(const Orientation& initial, const Orientation& now) { return now - initial; }
+#endif
+
+// A series row's numbers (kBlockSeriesColumns): t, the centre, the
+// orientation, the velocity, the angular velocity, the force, the torque,
+// contact, approach and top velocity.
+void appendRow(std::vector<double>& rows, const BlockSample& s) {
+    rows.push_back(s.t);
+    for (const auto& part : {components(s.center), components(s.angle), components(s.velocity),
+                             spinComponents(s.angularVelocity), components(s.force), spinComponents(s.torque)})
+        rows.insert(rows.end(), part.begin(), part.end());
+    rows.insert(rows.end(), {s.contact ? 1.0 : 0.0, s.approach, s.top});
+}
+constexpr const char* kSeriesColumns =
+    kDim == 3 ? "t,x,y,z,qw,qx,qy,qz,u,v,w,angular_velocity_x,angular_velocity_y,angular_velocity_z,fx,fy,fz,"
+                "torque_x,torque_y,torque_z,contact,approach_velocity,top_velocity"
+              : "t,x,z,angle,u,w,angular_velocity,fx,fz,torque,contact,approach_velocity,top_velocity";
+constexpr const char* kSeriesUnits = kDim == 3 ? "s,m,m,m,1,1,1,1,m/s,m/s,m/s,rad/s,rad/s,rad/s,N,N,N,N m,N m,N m,1,m/s,m/s"
+                                               : "s,m,m,rad,m/s,m/s,rad/s,N/m,N/m,N m/m,1,m/s,m/s";
 }  // namespace
 
 nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, double windowStart, std::vector<NamedArray>& arrays) {
@@ -56,7 +92,8 @@ nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, double 
     for (std::size_t b = 0; b < bc.count(); ++b) {
         const auto& h = bc.history()[b];
         const auto& spec = bc.specs()[b];
-        double maxDisp = 0, maxRot = 0, turned = 0, previous = spec.angle;
+        double maxDisp = 0, maxRot = 0, turned = 0;
+        Orientation previous = spec.angle;
         nlohmann::json firstMotion = nullptr;
         std::vector<double> rows;
         // The mean position over the last half of the run (a floating block's bob averaged out).
@@ -66,40 +103,48 @@ nlohmann::json blockSummary(const Scene& scene, const BlockCoupling& bc, double 
         for (const auto& s : h) {
             if (s.t >= half) meanSum += s.center, ++meanCount;
             // Bullet's angle wraps at +-pi; the rotation of a tumbling block goes on (samples less than
-            // half a turn apart).
-            turned += std::remainder(s.angle - previous, 2 * M_PI);
-            previous = s.angle;
+            // half a turn apart). In 3D: the turn from the initial orientation (at most pi).
+            if (kDim == 3) {
+                turned = turnFrom(spec.angle, s.angle);
+            } else {
+                turned += std::remainder(turnFrom(previous, s.angle), 2 * M_PI);
+                previous = s.angle;
+            }
             const double disp = (s.center - spec.center).norm(), rot = std::abs(turned);
             maxDisp = std::max(maxDisp, disp);
             maxRot = std::max(maxRot, rot);
             if (firstMotion.is_null() && disp > rigid.motionThreshold) firstMotion = s.t;
-            rows.insert(rows.end(), {s.t, s.center[0], s.center[kUp], s.angle, s.velocity[0], s.velocity[kUp],
-                                     s.angularVelocity, s.force[0], s.force[kUp], s.torque, s.contact ? 1.0 : 0.0,
-                                     s.approach, s.top});
+            appendRow(rows, s);
         }
         const auto& last = h.back();
         const Vec mean = meanSum / static_cast<double>(meanCount);
         const double size = spec.size.minCoeff();
+        // 2D: [x, z, angle]; 3D: [x, y, z], the orientation beside it.
+        std::vector<double> initial = components(spec.center), final = components(last.center);
+        if (kDim == 2) initial.push_back(components(spec.angle)[0]), final.push_back(components(last.angle)[0]);
         list.push_back({{"id", b},
-                        {"initial", {spec.center[0], spec.center[kUp], spec.angle}},
-                        {"final", {last.center[0], last.center[kUp], last.angle}},
-                        {"mean_position", std::vector<double>(mean.data(), mean.data() + kDim)},
+                        {"initial", initial},
+                        {"final", final},
+                        {"mean_position", components(mean)},
                         {"max_displacement", maxDisp},
                         {"max_rotation", maxRot},
                         {"first_motion_time", firstMotion},
                         {"dislodged", maxDisp > rigid.dislodgedFraction * size || maxRot > rigid.dislodgedAngle},
-                        {"size", {spec.size[0], spec.size[kUp]}},
+                        {"size", components(spec.size)},
                         {"density", spec.density},
                         {"mass", spec.density * spec.size.prod()},
                         {"friction", spec.friction},
-                        {"final_fluid_force", {last.force[0], last.force[kUp]}}});
+                        {"final_fluid_force", components(last.force)}});
+        if (kDim == 3) {
+            list.back()["initial_orientation"] = components(spec.angle);
+            list.back()["final_orientation"] = components(last.angle);
+        }
         // A block that stays: the averaging window. One that moves: from its
         // release up to its first motion, the flow that moved it.
         if (firstMotion.is_null()) addIndicators(list.back(), spec, h, std::max(windowStart, rigid.releaseTime), last.t, rho, g);
         else addIndicators(list.back(), spec, h, rigid.releaseTime, firstMotion.get<double>(), rho, g);
         arrays.push_back({fmt::format("blocks/{}/series", b), std::move(rows), h.size(), kBlockSeriesColumns,
-                          "t,x,z,angle,u,w,angular_velocity,fx,fz,torque,contact,approach_velocity,top_velocity",
-                          "s,m,m,rad,m/s,m/s,rad/s,N/m,N/m,N m/m,1,m/s,m/s"});
+                          kSeriesColumns, kSeriesUnits});
     }
     return list;
 }
@@ -109,7 +154,7 @@ void addBlockSeries(const BlockCoupling& blocks, std::map<std::string, Series>& 
         for (const auto& h : blocks.history()[b]) {
             series[fmt::format("block{}_x", b)].push_back({h.t, h.center[0]});
             series[fmt::format("block{}_z", b)].push_back({h.t, h.center[kUp]});
-            series[fmt::format("block{}_angle", b)].push_back({h.t, h.angle});
+            series[fmt::format("block{}_angle", b)].push_back({h.t, turnFrom(upright(), h.angle)});
             series[fmt::format("block{}_fz", b)].push_back({h.t, h.force[kUp]});
         }
 }

@@ -1,5 +1,6 @@
 // The scene builders in 3D (linked to the 3D libraries, run as 3d:...): the
-// tank's box of walls, and the scenes and parts without a 3D layout refused.
+// tank's box of walls, blocks oriented by quaternions, and the scenes and
+// parts without a 3D layout refused.
 #include <gtest/gtest.h>
 #include <string>
 #include <vector>
@@ -52,9 +53,15 @@ TEST(Scene3D, WhatHasNo3DLayoutIsRefusedByKey) {
     const std::string jet = std::string(EMPS_SOURCE_DIR) + "/cases/drop_jet.toml";
     const std::string e = errorOf(jet, {"dimension=3", "gravity=[0.0, 0.0, -9.81]"});
     EXPECT_NE(e.find("'drop_jet' has no 3D layout"), std::string::npos) << e;
-    const std::string b = errorOf(kCase, {"blocks=[{center=[0.05, 0.025, 0.02], size=[0.02, 0.02, 0.02], density=2400.0, "
-                                          "friction=0.6}]"});
-    EXPECT_NE(b.find("3D cases take no blocks yet"), std::string::npos) << b;
+    const std::string layers = errorOf(kCase, {"block_layers=[{x_start=0.02, x_end=0.1}]"});
+    EXPECT_NE(layers.find("block_layers"), std::string::npos) << layers;
+    EXPECT_NE(layers.find("no 3D layout"), std::string::npos) << layers;
+    // A 3D block: placed one by one, oriented by a unit quaternion, not by a 2D angle.
+    const std::string block = "blocks=[{center=[0.05, 0.03, 0.02], size=[0.02, 0.02, 0.02], density=2400.0, friction=0.6";
+    EXPECT_EQ(errorOf(kCase, {block + ", orientation=[0.9238795, 0.0, 0.3826834, 0.0]}]"}), "");
+    EXPECT_NE(errorOf(kCase, {block + ", angle=0.3}]"}).find("a 3D block takes orientation"), std::string::npos);
+    const std::string q = errorOf(kCase, {block + ", orientation=[1.0, 0.0, 1.0, 0.0]}]"});
+    EXPECT_NE(q.find("unit quaternion"), std::string::npos) << q;
     // And a 2D case in the 3D solver names the one that runs it.
     const std::string two = errorOf(std::string(EMPS_SOURCE_DIR) + "/cases/hydrostatic.toml", {});
     EXPECT_NE(two.find("emps_cli runs it"), std::string::npos) << two;
