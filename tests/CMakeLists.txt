@@ -45,7 +45,8 @@ gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTI
 gtest_discover_tests(validation_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "known:"
                      PROPERTIES LABELS known_discrepancy)
 
-emps_case_test(validation_tests_3d SUFFIX 3d validation/hydrostatic_3d_test.cpp validation/dam_break_3d_test.cpp)
+emps_case_test(validation_tests_3d SUFFIX 3d validation/hydrostatic_3d_test.cpp validation/dam_break_3d_test.cpp
+               validation/momentum_3d_test.cpp)
 # The 3D dam break is compared with the 2D solver's run of the same case.
 target_compile_definitions(validation_tests_3d PRIVATE EMPS_CLI="$<TARGET_FILE:emps_cli>")
 add_dependencies(validation_tests_3d emps_cli)
@@ -62,6 +63,8 @@ gtest_discover_tests(paper_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "k
 
 emps_case_test(long_tests validation/drop_jet_long_test.cpp validation/held_block_long_test.cpp)
 gtest_discover_tests(long_tests PROPERTIES LABELS long TIMEOUT 3600)
+emps_case_test(long_tests_3d SUFFIX 3d validation/blocks_3d_long_test.cpp)
+gtest_discover_tests(long_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS long TIMEOUT 3600)
 
 # Stability under stress (docs/stability.md): `./emps test -L stress`; the
 # short versions run in the default suite.

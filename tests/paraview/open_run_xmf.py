@@ -61,8 +61,8 @@ if any(max(abs(a - b) for a, b in zip(p, q)) > 1e-6 for p, q in zip(points, expe
     failures.append(f"points are not {'(x, y, z)' if three else '(x, 0, z)'}: {points[:2]} against {expected[:2]}")
 summary = [f"{len(times)} time steps, {grid.GetNumberOfPoints()} points, {grid.GetNumberOfCells()} cells"]
 
-# The blocks at the last time: a quadrilateral each, centred on the series'
-# x and z, with the series' fluid force (single precision).
+# The blocks at the last time: a quadrilateral each (3D: a hexahedron),
+# centred on the series' centre, with the series' fluid force (single precision).
 if series:
     blocks = fetched(grids["blocks"]) if "blocks" in grids else None
     if blocks is None or blocks.GetNumberOfCells() != len(series):
@@ -73,10 +73,13 @@ if series:
             cell = blocks.GetCell(b)
             corners = numpy.array([blocks.GetPoint(cell.GetPointId(k)) for k in range(cell.GetNumberOfPoints())])
             row = s[-1]
-            if cell.GetNumberOfPoints() != 4 or numpy.abs(corners.mean(axis=0) - [row[1], 0.0, row[2]]).max() > 1e-5:
-                failures.append(f"block {b}: outline centred at {corners.mean(axis=0)}, series says ({row[1]}, {row[2]})")
-            if numpy.abs(numpy.array(force.GetTuple3(b)) - [row[7], 0.0, row[8]]).max() > 1e-4 * (1 + abs(row[7]) + abs(row[8])):
-                failures.append(f"block {b}: fluid_force {force.GetTuple3(b)}, series says ({row[7]}, {row[8]})")
+            # 2D: t, x, z, angle, u, w, omega, fx, fz, ...; 3D: t, x, y, z, quaternion, u, v, w, omega (3), fx, fy, fz, ...
+            centre = row[1:4] if three else [row[1], 0.0, row[2]]
+            load = row[14:17] if three else [row[7], 0.0, row[8]]
+            if cell.GetNumberOfPoints() != (8 if three else 4) or numpy.abs(corners.mean(axis=0) - centre).max() > 1e-5:
+                failures.append(f"block {b}: outline centred at {corners.mean(axis=0)}, series says {centre}")
+            if numpy.abs(numpy.array(force.GetTuple3(b)) - load).max() > 1e-4 * (1 + numpy.abs(load).sum()):
+                failures.append(f"block {b}: fluid_force {force.GetTuple3(b)}, series says {load}")
         summary.append(f"{blocks.GetNumberOfCells()} block outlines")
 # The mean-flow grid: every cell's centre a point, (u, 0, w) where wet.
 if mean is not None:
