@@ -1,7 +1,7 @@
 // Peak memory per particle (issue 5): a still tank of N particles is built
 // and stepped; the peak resident set size divided by N is what a particle
 // costs (state, neighbour rows, per-pair weights, scratch).
-//   ./build/bench/emps_memory [N ...]     (default 1e6 and 1e7)
+//   ./build/bench/emps_memory [N ...]     (default 1e6 and 1e7; emps_memory3d: the 3D tank)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,12 +26,14 @@ int main(int argc, char** argv) {
     if (counts.empty()) counts = {1e6, 1e7};
     std::printf("%12s %12s %14s %14s %16s\n", "particles", "fluid", "state B/part", "peak B/part", "peak GiB");
     for (double want : counts) {
-        // A square tank 1 m wide, water 0.9 m deep: N ~ (0.9 / d^2) fluid particles.
-        const double d = std::sqrt(0.9 / want);
-        const std::vector<std::string> set = {fmt::format("particles.spacing={}", d), fmt::format("time.dt={}", 0.3 * d / 15.0),
-                                              "tank.width=1.0", "tank.height=1.0", "water.depth=0.9"};
+        // A square tank 1 m wide (3D: 1 m x 1 m), water 0.9 m deep: N ~ 0.9 / d^2 (3D: 0.9 / d^3) fluid particles.
+        const double d = emps::kDim == 3 ? std::cbrt(0.9 / want) : std::sqrt(0.9 / want);
+        std::vector<std::string> set = {fmt::format("particles.spacing={}", d), fmt::format("time.dt={}", 0.3 * d / 15.0),
+                                        "tank.width=1.0", "tank.height=1.0", "water.depth=0.9"};
+        if (emps::kDim == 3) set.push_back("tank.depth=1.0");
         const double before = peakBytes();
-        emps::Scene scene = emps::buildScene(emps::loadCaseTable(EMPS_SOURCE_DIR "/cases/hydrostatic.toml", set));
+        const char* tank = emps::kDim == 3 ? EMPS_SOURCE_DIR "/cases/3d/hydrostatic.toml" : EMPS_SOURCE_DIR "/cases/hydrostatic.toml";
+        emps::Scene scene = emps::buildScene(emps::loadCaseTable(tank, set));
         const std::size_t n = scene.particles.size();
         emps::Solver solver(scene.fluid, std::move(scene.particles), scene.domain);
         scene.particles = {};
