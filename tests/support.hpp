@@ -14,6 +14,8 @@
 #include "app/checkpoint.hpp"
 #include "app/run.hpp"
 #include "cases/case_file.hpp"
+#include "coupling/blocks.hpp"
+#include "fluid/solver.hpp"
 
 namespace emps::cases_test {
 
@@ -28,6 +30,29 @@ inline RunResult runCase(const std::string& name, const std::vector<std::string>
     opt.endTime = endTime;
     return runScene(scene, opt);
 }
+
+// A scene's fluid and blocks coupled by hand, step by step, for tests that
+// read each step's boundary forces (the momentum tests): the blocks see the
+// scene's solids as fixed boxes, and the solver starts with the blocks'
+// particles beside the scene's.
+struct CoupledBlocks {
+    BlockCoupling blocks;
+    Solver solver;
+    explicit CoupledBlocks(const Scene& s)
+        : blocks(s.rigid->blocks, solidBoxes(s), s.res.spacing, s.fluid.gravity, s.rigid->substeps, s.rigid->margin),
+          solver(s.fluid, withBlocks(s.particles, blocks), s.domain) {}
+
+private:
+    static std::vector<Box> solidBoxes(const Scene& s) {
+        std::vector<Box> fixed;
+        for (const auto& sh : s.geometry.solids) fixed.push_back(sh.box);
+        return fixed;
+    }
+    static Particles withBlocks(Particles p, BlockCoupling& b) {
+        b.addParticles(p);
+        return p;
+    }
+};
 
 // The series [[t, value], ...] of the probe called name in a run's summary.
 // A run without it throws: a comparison over no samples would pass.

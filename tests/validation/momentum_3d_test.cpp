@@ -18,13 +18,10 @@ TEST(Momentum3D, FluidPlusBlockMomentumEqualsMinusWallImpulse) {
     Scene scene = buildScene(loadCaseTable(cases_test::casePath("3d/floating_block.toml"),
                                            {"particles.spacing=0.01", "time.dt=2e-4", "blocks.0.center=[0.06, 0.1, 0.11]",
                                             "blocks.0.orientation=[0.955336489, 0.170618671, 0.170618671, 0.170618671]", "blocks.0.density=800"}));
-    std::vector<Box> fixed;
-    for (const auto& sh : scene.geometry.solids) fixed.push_back(sh.box);
+    cases_test::CoupledBlocks coupled(scene);
+    BlockCoupling& blocks = coupled.blocks;
+    Solver& solver = coupled.solver;
     const Rigid& rigid = *scene.rigid;
-    BlockCoupling blocks(rigid.blocks, fixed, scene.res.spacing, scene.fluid.gravity, rigid.substeps, rigid.margin);
-    Particles initial = scene.particles;
-    blocks.addParticles(initial);
-    Solver solver(scene.fluid, std::move(initial), scene.domain);
     const double m = scene.fluid.density * scene.res.volume, dt = scene.fluid.dt;
     const double blockMass = rigid.blocks[0].density * rigid.blocks[0].size.prod();
     Eigen::Vector2d wallImpulse = Eigen::Vector2d::Zero();

@@ -19,13 +19,10 @@ TEST(Momentum, FluidPlusBlockMomentumEqualsMinusWallImpulse) {
     Scene scene = buildScene(loadCaseTable(cases_test::casePath("floating_block.toml"),
                                            {"particles.spacing=0.01", "time.dt=2e-4", "blocks.0.center.0=0.2",
                                             "blocks.0.center.1=0.26", "blocks.0.angle=0.3", "blocks.0.density=800"}));
-    std::vector<Box> fixed;
-    for (const auto& sh : scene.geometry.solids) fixed.push_back(sh.box);
+    cases_test::CoupledBlocks coupled(scene);
+    BlockCoupling& blocks = coupled.blocks;
+    Solver& solver = coupled.solver;
     const Rigid& rigid = *scene.rigid;
-    BlockCoupling blocks(rigid.blocks, fixed, scene.res.spacing, scene.fluid.gravity, rigid.substeps, rigid.margin);
-    Particles initial = scene.particles;
-    blocks.addParticles(initial);
-    Solver solver(scene.fluid, std::move(initial), scene.domain);
     const double m = scene.fluid.density * scene.res.volume, dt = scene.fluid.dt;
     const double blockMass = rigid.blocks[0].density * rigid.blocks[0].size.prod();
     double wallImpulse = 0, largest = 0, worst = 0, blockLargest = 0;
