@@ -114,6 +114,7 @@ def dam_break(out, s, h5):
 def running_mean(t, v, seconds=0.5):
     """The centred mean of v over `seconds` (NaN samples left out)."""
     n = max(1, int(round(seconds / max(np.median(np.diff(t)), 1e-12)))) if len(t) > 1 else 1
+    n = min(n, len(t))  # a run shorter than the window: np.convolve would return the kernel's length
     kernel = np.ones(n)
     good = ~np.isnan(v)
     total = np.convolve(np.where(good, v, 0.0), kernel, "same")
@@ -123,7 +124,7 @@ def running_mean(t, v, seconds=0.5):
 
 def blocks(out, s, h5, most=6):
     """The blocks that moved most (up to `most`): path in x-z, displacement,
-    rotation, and the fluid's forces (0.5 s running means over the raw
+    rotation (3D: about any axis), and the fluid's forces (0.5 s running means over the raw
     samples) against what holds the block: its weight m g, the buoyancy
     rho g V, and the friction capacity mu (m g - Fz)."""
     if "blocks" not in h5 or not s.get("blocks"):
@@ -135,16 +136,32 @@ def blocks(out, s, h5, most=6):
     grid = fig.add_gridspec(4, 2, width_ratios=[1.5, 1])
     ax_d, ax_r, ax_x, ax_z = (fig.add_subplot(grid[k, 0]) for k in range(4))
     ax_path = fig.add_subplot(grid[:, 1])
+    force_unit = "N/m"
     for b in sorted(listed, key=lambda b: b["id"]):
-        a = h5["blocks"][str(b["id"])]["series"][:]
-        t, fx, fz = a[:, 0], a[:, 7], a[:, 8]
-        dx, dz = 1000 * (a[:, 1] - a[0, 1]), 1000 * (a[:, 2] - a[0, 2])
-        line, = ax_d.plot(t, np.hypot(dx, dz), lw=1, label=f"block {b['id']} (x0 = {100 * b['initial'][0]:.1f} cm)")
+        dataset = h5["blocks"][str(b["id"])]["series"]
+        a = dataset[:]
+        # The columns by name (a 3D series has more of them: README, "Output").
+        names = dataset.attrs["columns"]
+        names = (names.decode() if isinstance(names, bytes) else str(names)).split(",")
+        col = {name: a[:, k] for k, name in enumerate(names)}
+        units = dataset.attrs["units"]
+        force_unit = (units.decode() if isinstance(units, bytes) else str(units)).split(",")[names.index("fx")]
+        t, fx, fz = col["t"], col["fx"], col["fz"]
+        dx, dz = 1000 * (col["x"] - col["x"][0]), 1000 * (col["z"] - col["z"][0])
+        dy = 1000 * (col["y"] - col["y"][0]) if "y" in col else 0.0
+        line, = ax_d.plot(t, np.sqrt(dx ** 2 + dy ** 2 + dz ** 2), lw=1,
+                          label=f"block {b['id']} (x0 = {100 * b['initial'][0]:.1f} cm)")
         colour = line.get_color()
         ax_path.plot(dx, dz, color=colour, lw=1)
         ax_path.plot(dx[-1:], dz[-1:], "o", color=colour, ms=4)
-        # Bullet's angle wraps at +-180 degrees; a block that tumbles keeps turning.
-        ax_r.plot(t, np.degrees(np.unwrap(a[:, 3]) - a[0, 3]), color=colour, lw=1)
+        if "angle" in col:
+            # Bullet's angle wraps at +-180 degrees; a block that tumbles keeps turning.
+            turn = np.unwrap(col["angle"]) - col["angle"][0]
+        else:
+            # 3D: the angle of the turn from the first orientation, about any axis.
+            q = np.stack([col[k] for k in ("qw", "qx", "qy", "qz")], axis=1)
+            turn = 2 * np.arccos(np.clip(np.abs(q @ q[0]), 0.0, 1.0))
+        ax_r.plot(t, np.degrees(turn), color=colour, lw=1)
         ax_x.plot(t, fx, color=colour, lw=0.4, alpha=0.3)
         ax_x.plot(t, running_mean(t, fx), color=colour, lw=1.3)
         weight = b["mass"] * g
@@ -154,7 +171,7 @@ def blocks(out, s, h5, most=6):
         ax_z.plot(t, fz, color=colour, lw=0.4, alpha=0.3)
         ax_z.plot(t, running_mean(t, fz), color=colour, lw=1.3)
         ax_z.axhline(weight, color=colour, ls=":", lw=1)
-        ax_z.axhline(rho * g * b["size"][0] * b["size"][1], color=colour, ls="-.", lw=0.8)
+        ax_z.axhline(rho * g * np.prod(b["size"]), color=colour, ls="-.", lw=0.8)
     threshold = 1000 * float(h5.attrs["rigid.motion_threshold"][0]) if "rigid.motion_threshold" in h5.attrs else 1.0
     ax_d.axhline(threshold, color="k", ls=":", lw=0.8, label="first-motion threshold")
     ax_d.set_ylim(0, max(ax_d.get_ylim()[1], 2 * threshold))
@@ -164,9 +181,9 @@ def blocks(out, s, h5, most=6):
     ax_r.set_ylabel("rotation (deg)")
     lo, hi = ax_r.get_ylim()
     ax_r.set_ylim(min(lo, -1.0), max(hi, 1.0))  # round-off rotations are not a signal
-    ax_x.set_ylabel("Fx (N/m)")
+    ax_x.set_ylabel(f"Fx ({force_unit})")
     ax_x.set_title("fluid force: 0.5 s running mean over raw samples; dashed: friction capacity mu (m g - Fz)", fontsize=8)
-    ax_z.set_ylabel("Fz (N/m)")
+    ax_z.set_ylabel(f"Fz ({force_unit})")
     ax_z.set_title("dotted: weight m g; dash-dot: buoyancy rho g V", fontsize=8)
     ax_z.set_xlabel("t (s)")
     for ax in (ax_d, ax_r, ax_x):
