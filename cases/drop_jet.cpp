@@ -80,21 +80,30 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     const double xu = -c.upstreamLength, xd = c.downstreamLength;
     auto& g = s.geometry;
     g.wallThickness = t;
+    // In 3D every shape spans the channel's width, with a side wall on either side.
+    if constexpr (kDim == 3) {
+        c.width = in.positive("channel.width");
+        if (c.width < 2 * d) in.fail("channel.width", "must hold at least two particle spacings");
+    } else if (in.has("channel.width")) {
+        in.fail("channel.width", "is the channel's extent in y, which only a 3D case (dimension = 3) has");
+    }
+    const double w = c.width;
+    auto box = [w](double x0, double z0, double x1, double z1) { return spanBox(x0, z0, x1, z1, 0.0, w); };
     // Named shapes: the raised upstream bed ends in the step face at x = 0.
     c.apronLength = in.nonNegative("channel.apron_length", 0.0);
     c.bedDrop = in.nonNegative("channel.bed_drop", 0.0);
-    g.solids.push_back({"channel.step", planeBox(xu - t, -c.bedDrop - t, 0.0, c.stepHeight)});
+    g.solids.push_back({"channel.step", box(xu - t, -c.bedDrop - t, 0.0, c.stepHeight)});
     // Bed protection: an apron (fixed bed at z = 0) below the drop, and the
     // degraded bed beyond it lowered by bed_drop (a second, downward step).
     if (c.bedDrop > 0 && !(c.apronLength > 0 && c.apronLength < xd))
         in.fail("channel.apron_length", "a lowered bed needs an apron shorter than the downstream channel");
     if (c.bedDrop > 0) {
-        g.solids.push_back({"channel.apron", planeBox(0.0, -c.bedDrop - t, c.apronLength, 0.0)});
-        g.solids.push_back({"channel.lowered_bed", planeBox(c.apronLength, -c.bedDrop - t, xd, -c.bedDrop)});
+        g.solids.push_back({"channel.apron", box(0.0, -c.bedDrop - t, c.apronLength, 0.0)});
+        g.solids.push_back({"channel.lowered_bed", box(c.apronLength, -c.bedDrop - t, xd, -c.bedDrop)});
     } else {
-        g.solids.push_back({"channel.bed", planeBox(0.0, -t, xd, 0.0)});
+        g.solids.push_back({"channel.bed", box(0.0, -t, xd, 0.0)});
     }
-    g.solids.push_back({"channel.inlet_wall", planeBox(xu - t, c.stepHeight, xu, c.wallHeight)});
+    g.solids.push_back({"channel.inlet_wall", box(xu - t, c.stepHeight, xu, c.wallHeight)});
     double pondEnd = xd;
     if (c.outlet == "sill") {
         c.sillHeight = in.positive("outlet.sill_height");
@@ -103,24 +112,29 @@ void buildDropJet(const CaseReader& in, Scene& s) {
         if (c.sillX <= c.tailwaterStation || c.sillX + c.sillLength >= xd)
             in.fail("outlet.sill_x", "the sill must lie between the tailwater station and the channel end");
         // On the bed at the sill (the lowered bed, where there is one).
-        g.solids.push_back({"outlet.sill", planeBox(c.sillX, -c.bedDrop, c.sillX + c.sillLength, c.sillHeight - c.bedDrop)});
+        g.solids.push_back({"outlet.sill", box(c.sillX, -c.bedDrop, c.sillX + c.sillLength, c.sillHeight - c.bedDrop)});
         pondEnd = c.sillX;
     } else if (c.outlet == "level") {
         c.targetDepth = in.positive("outlet.target_depth");
         c.sillLength = in.positive("outlet.sink_length");  // length of the sink zone before the end wall
         c.controlTime = in.positive("outlet.control_time", c.controlTime);
         if (c.targetDepth >= c.wallHeight) in.fail("outlet.target_depth", "must be below channel.wall_height");
-        g.solids.push_back({"outlet.end_wall", planeBox(xd, -c.bedDrop - t, xd + t, c.wallHeight)});
+        g.solids.push_back({"outlet.end_wall", box(xd, -c.bedDrop - t, xd + t, c.wallHeight)});
         if (xd - c.sillLength <= c.tailwaterStation) in.fail("outlet.sink_length", "reaches the tailwater station");
         pondEnd = xd - c.sillLength;
     } else {
         in.fail("outlet.type", fmt::format("must be \"sill\" or \"level\" (got \"{}\")", c.outlet));
     }
     // Open space runs past the channel end, where leaving particles are removed.
-    g.open = planeBox(xu, -c.bedDrop, xd + 4 * d, c.wallHeight);
+    g.open = box(xu, -c.bedDrop, xd + 4 * d, c.wallHeight);
+    if constexpr (kDim == 3) {
+        const double x0 = xu - t, x1 = xd + 4 * d + t, z0 = -c.bedDrop - t;
+        g.solids.push_back({"channel.side_front", spanBox(x0, z0, x1, c.wallHeight, -t, 0.0)});
+        g.solids.push_back({"channel.side_back", spanBox(x0, z0, x1, c.wallHeight, w, w + t)});
+    }
     // Initial water: the inflow's depth over the upstream bed and a still pond.
-    g.water.push_back(planeBox(xu, c.stepHeight, 0.0, c.stepHeight + c.inflowDepth));
-    if (initialTailwater > 0) g.water.push_back(planeBox(0.0, -c.bedDrop, pondEnd, initialTailwater));
+    g.water.push_back(box(xu, c.stepHeight, 0.0, c.stepHeight + c.inflowDepth));
+    if (initialTailwater > 0) g.water.push_back(box(0.0, -c.bedDrop, pondEnd, initialTailwater));
     s.velocityScale = std::sqrt(c.inflowVelocity * c.inflowVelocity +
                                 2.0 * std::abs(s.fluid.gravity[kUp]) * (c.stepHeight + c.inflowDepth));
     s.channel = c;

@@ -30,6 +30,7 @@ struct Column {
 struct Channel {
     double upstreamLength = 0, downstreamLength = 0, stepHeight = 0, wallHeight = 0;
     double apronLength = 0, bedDrop = 0;  // bed protection apron, and the lowered bed beyond it
+    double width = 1;  // m, the channel's extent in y (channel.width, 3D); 2D: per metre
     double inflowDepth = 0, inflowVelocity = 0;
     int bufferLayers = 4;
     bool subcriticalInflow = false;  // inflow.mode = "subcritical": discharge imposed, depth follows the water
@@ -103,6 +104,9 @@ struct Scene {
 };
 
 Scene buildScene(const toml::table& root);
+// The open space's extent across the flow (y), m: what the per-metre-of-width
+// quantities of a 3D scene divide by; 1 in 2D, whose quantities are per metre.
+inline double acrossWidth(const Scene& s) { return kDim == 3 ? s.geometry.open.hi[1] - s.geometry.open.lo[1] : 1.0; }
 // Human-readable resolved parameters and derived numbers (./emps check).
 std::string describe(const Scene& s);
 // The blocks whose smallest side holds fewer than 8 particle spacings, as a

@@ -22,7 +22,8 @@ constexpr int kSteadyBlocks = 3;
 }  // namespace
 
 DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
-    : scene_(scene), ch_(*scene.channel), spec_(*scene.jetDiagnostics), d_(scene.res.spacing), volume_(scene.res.volume),
+    : scene_(scene), ch_(*scene.channel), spec_(*scene.jetDiagnostics), d_(scene.res.spacing),
+      width_(acrossWidth(scene)), volume_(scene.res.volume / width_),
       window_(spec_.averageWindow), binDx_(spec_.profileBin) {
     earlyStop_ = spec_.stopWhenSteady;
     steadyTol_ = spec_.steadyTolerance;
@@ -59,8 +60,8 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     removedLast_ = oc.removed();
     std::vector<double> depth(static_cast<std::size_t>(nBins_), 0.0);
     // Discharge just downstream of the inflow buffer; depth at the station.
-    const double q = dischargeAt(p, oc.spec().inletX + (ch_.bufferLayers + kDischargeSectionGap) * d_, d_);
-    const double tail = depthAt(p, ch_.tailwaterStation, d_);
+    const double q = dischargeAt(p, oc.spec().inletX + (ch_.bufferLayers + kDischargeSectionGap) * d_, d_, width_);
+    const double tail = depthAt(p, ch_.tailwaterStation, d_, width_);
     double face = 0;
     std::vector<double> faceBin(static_cast<std::size_t>(faceBins_), 0.0);
     const auto& f = s.boundaryForce();
@@ -83,7 +84,8 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
                     gn_[c] += 1;
                 }
             }
-        } else if (forces && x[0] < 0 && x[0] > -scene_.geometry.wallThickness && x[kUp] > 0 && x[kUp] < ch_.stepHeight) {
+        } else if (forces && x[0] < 0 && x[0] > -scene_.geometry.wallThickness && x[kUp] > 0 && x[kUp] < ch_.stepHeight &&
+                   (kDim == 2 || (x[1] > 0 && x[1] < width_))) {  // 3D: the face between the side walls
             face -= f[i][0];  // the pool pushes the step face upstream (-x): reported as a positive load
             const int b = std::min(faceBins_ - 1, static_cast<int>(x[kUp] / ch_.stepHeight * faceBins_));
             faceBin[static_cast<std::size_t>(b)] -= f[i][0];
@@ -205,10 +207,12 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     j["discharge_in"] = qInSum_ / n;
     j["discharge_in_target"] = ch_.inflowDepth * ch_.inflowVelocity;
     const double span = lastTime_ - (std::isfinite(windowStart_) ? windowStart_ : lastTime_);
-    j["discharge_out"] = span > 0 && removedAtStart_ >= 0 ? (removedLast_ - removedAtStart_) * d_ * d_ / span : 0.0;
+    const double removed = static_cast<double>(removedLast_ - removedAtStart_);
+    const double volumeOut = kDim == 3 ? removed * d_ * d_ * d_ / width_ : removed * d_ * d_;  // per unit width
+    j["discharge_out"] = span > 0 && removedAtStart_ >= 0 ? volumeOut / span : 0.0;
     j["tailwater_station"] = ch_.tailwaterStation;
     j["tailwater_depth"] = tailSum_ / n;
-    j["step_face_force"] = faceSum_ / n;
+    j["step_face_force"] = faceSum_ / n / width_;  // per unit width
     // For comparison: still water of the tailwater depth on the whole face.
     const double ht = tailSum_ / n, hs = ch_.stepHeight;
     j["step_face_force_hydrostatic"] = scene_.fluid.density * std::abs(scene_.fluid.gravity[kUp]) * (ht * hs - 0.5 * hs * hs);
@@ -216,7 +220,7 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     // by height (one spacing), their mean load over the bin's height.
     nlohmann::json faceProfile = nlohmann::json::array();
     for (int b = 0; b < faceBins_; ++b)
-        faceProfile.push_back({(b + 0.5) * hs / faceBins_, faceSums_[static_cast<std::size_t>(b)] / n / (hs / faceBins_)});
+        faceProfile.push_back({(b + 0.5) * hs / faceBins_, faceSums_[static_cast<std::size_t>(b)] / n / width_ / (hs / faceBins_)});
     j["step_face_pressure"] = faceProfile;
     j["steady"] = steadySince_ >= 0;
     j["steady_since"] = steadySince_ >= 0 ? nlohmann::json(steadySince_) : nlohmann::json(nullptr);
@@ -226,8 +230,9 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     MeanGrid g = grid_;
     g.u.assign(gu_.size(), kNaN);
     g.w.assign(gw_.size(), kNaN);
-    // A cell is water when it held a particle in at least half the samples.
-    const double minCount = 0.5 * n * std::pow(grid_.cell / d_, kDim);
+    // A cell is water when it held a particle in at least half the samples
+    // (3D: a cell of the x-z grid spans the width, and its particles across it).
+    const double minCount = 0.5 * n * std::pow(grid_.cell / d_, 2) * (kDim == 3 ? width_ / d_ : 1.0);
     for (std::size_t c = 0; c < gu_.size(); ++c)
         if (gn_[c] > 0 && gn_[c] >= minCount) {
             g.u[c] = gu_[c] / gn_[c];

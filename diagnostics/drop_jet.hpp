@@ -35,7 +35,9 @@ private:
     const Scene& scene_;
     const Channel& ch_;
     const JetDiagnostics& spec_;
-    double d_, volume_, window_, windowStart_, lastTime_ = 0;
+    double d_;
+    double width_;  // the channel's extent in y (3D; 1 in 2D): the per-width quantities divide by it
+    double volume_, window_, windowStart_, lastTime_ = 0;
     long sampleEvery_;
     bool earlyStop_;
     double steadyTol_;

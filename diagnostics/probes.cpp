@@ -47,17 +47,17 @@ Vec probeVelocity(const Particles& p, const Vec& x, double re) {
     return wsum > 0 ? Vec(sum / wsum) : Vec(Vec::Zero());
 }
 
-double probeLevel(const Particles& p, double x, double d) {
+double probeLevel(const Particles& p, double x, double d, double across) {
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.size(); ++i)
         if (inWaterColumn(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) lowest = std::min(lowest, p.pos[i][kUp]);
     // The column's volume over its width is the open channel's depth at x (same window; a
     // submerged block counts as part of the column, as depthAt counts it).
-    return std::isfinite(lowest) ? lowest - 0.5 * d + depthAt(p, x, d) : std::numeric_limits<double>::quiet_NaN();
+    return std::isfinite(lowest) ? lowest - 0.5 * d + depthAt(p, x, d, across) : std::numeric_limits<double>::quiet_NaN();
 }
 
-Probes::Probes(const std::vector<ProbeSpec>& specs, const Resolution& res, const FluidParams& fluid)
-    : specs_(specs), res_(res), density_(fluid.density), gravity_(fluid.gravity), series_(specs.size()) {
+Probes::Probes(const std::vector<ProbeSpec>& specs, const Resolution& res, const FluidParams& fluid, double across)
+    : specs_(specs), res_(res), across_(across), density_(fluid.density), gravity_(fluid.gravity), series_(specs.size()) {
     for (const auto& s : specs_) every_.push_back(std::max(1L, std::lround(s.interval / fluid.dt)));
 }
 
@@ -69,7 +69,7 @@ void Probes::sample(const Particles& p, const std::vector<Vec>& blockForce, doub
         out.t.push_back(t);
         switch (s.quantity) {
             case ProbeSpec::Pressure: out.value.push_back(probePressure(p, s.position, res_.re, density_, gravity_)); break;
-            case ProbeSpec::Level: out.value.push_back(probeLevel(p, s.position[0], res_.spacing)); break;
+            case ProbeSpec::Level: out.value.push_back(probeLevel(p, s.position[0], res_.spacing, across_)); break;
             case ProbeSpec::Velocity: {
                 const Vec u = probeVelocity(p, s.position, res_.re);
                 out.value.push_back(u[0]);

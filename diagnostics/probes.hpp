@@ -17,7 +17,8 @@ struct ProbeSeries {
 
 class Probes {
 public:
-    Probes(const std::vector<ProbeSpec>& specs, const Resolution& res, const FluidParams& fluid);
+    // across: the water's extent in y (3D; 1 in 2D), over which a level probe's depth is spread.
+    Probes(const std::vector<ProbeSpec>& specs, const Resolution& res, const FluidParams& fluid, double across = 1.0);
     // After a step: the probes whose interval has come round sample the
     // particles, or the blocks' fluid force of that step (N/m, one per block).
     void sample(const Particles& p, const std::vector<Vec>& blockForce, double t, long step);
@@ -33,6 +34,7 @@ private:
     std::vector<ProbeSpec> specs_;
     std::vector<long> every_;  // steps between samples
     Resolution res_;
+    double across_;
     double density_;
     Vec gravity_;
     std::vector<ProbeSeries> series_;
@@ -48,6 +50,6 @@ Vec probeVelocity(const Particles& p, const Vec& x, double re);
 // The water level at x (m): the bottom of the lowest water particle in a
 // column 3 d wide plus the column's water volume over its width, so spray
 // above the surface counts as the water it is, not as the surface.
-double probeLevel(const Particles& p, double x, double d);
+double probeLevel(const Particles& p, double x, double d, double across = 1.0);
 
 }  // namespace emps

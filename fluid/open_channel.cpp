@@ -30,7 +30,7 @@ void OpenChannel::setFollowedDepth(double depth) {
 // Subcritical inflow: the depth over the 3 d just past the buffer's end, relaxed.
 void OpenChannel::follow(const Particles& p, double dt) {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
-    const double h = depthAt(p, bufferEnd + 1.5 * d_, d_);
+    const double h = depthAt(p, bufferEnd + 1.5 * d_, d_, spec_.width);
     // Within half and twice the stated depth: the buffer's own released
     // columns are part of what it measures, so without bounds a disturbance
     // that deepens (or drains) the water there can run away with the depth.
@@ -38,16 +38,23 @@ void OpenChannel::follow(const Particles& p, double dt) {
                            2.0 * spec_.depth));
 }
 
-void OpenChannel::spawnColumn(Particles& p, double x) const {
+// A column of layers_ particles at x (3D: one across every lattice point of
+// the width); returns how many it added.
+long OpenChannel::spawnColumn(Particles& p, double x) const {
     Vec v = Vec::Zero();
     v[0] = velocity_;
-    for (int k = 0; k < layers_; ++k) {
-        Vec pos = Vec::Zero();
-        pos[0] = x;
-        pos[kUp] = spec_.inletBed + (k + 0.5) * d_;
-        p.add(pos, v, Kind::Inflow);
-    }
+    const int across = kDim == 3 ? static_cast<int>(std::lround(spec_.width / d_)) : 1;
+    for (int j = 0; j < across; ++j)
+        for (int k = 0; k < layers_; ++k) {
+            Vec pos = Vec::Zero();
+            pos[0] = x;
+            if (kDim == 3) pos[1] = (j + 0.5) * d_;
+            pos[kUp] = spec_.inletBed + (k + 0.5) * d_;
+            p.add(pos, v, Kind::Inflow);
+        }
+    return static_cast<long>(across) * layers_;
 }
+
 
 void OpenChannel::initialise(Particles& p) const {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
@@ -65,19 +72,21 @@ void OpenChannel::initialise(Particles& p) const {
 // The open channel's passes run every step, so they are parallel (a serial
 // pass holds the other threads idle); their results are counts and flags,
 // the same at any thread count.
-double depthAt(const Particles& p, double x, double d) {
+double depthAt(const Particles& p, double x, double d, double width) {
     long n = 0;
     const std::size_t size = p.size();
 #pragma omp parallel for schedule(static) reduction(+ : n)
     for (std::size_t i = 0; i < size; ++i)
         if (inWaterColumn(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) ++n;
+    if (kDim == 3) return n * d * d * d / (3 * d * width);  // per unit width
     return n * d * d / (3 * d);
 }
 
-double dischargeAt(const Particles& p, double x, double d) {
+double dischargeAt(const Particles& p, double x, double d, double width) {
     double q = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) q += p.vel[i][0];
+    if (kDim == 3) return q * d * d * d / (3 * d * width);  // per unit width
     return q * d * d / (3 * d);
 }
 
@@ -89,13 +98,12 @@ void OpenChannel::afterStep(Particles& p, double dt) {
     shift_ += velocity_ * dt;
     while (shift_ >= d_) {
         shift_ -= d_;
-        spawnColumn(p, spec_.inletX + 0.5 * d_ + shift_);
-        added_ += layers_;
+        added_ += spawnColumn(p, spec_.inletX + 0.5 * d_ + shift_);
     }
     // Outflow, and the level outlet's sink.
     const bool level = spec_.targetDepth > 0;
     if (level) {
-        stationDepth_ = depthAt(p, spec_.stationX, d_);
+        stationDepth_ = depthAt(p, spec_.stationX, d_, spec_.width);
         // Integral control of the crest: too deep -> lower the crest.
         crest_ += dt / spec_.controlTime * (spec_.stationBed + spec_.targetDepth - (spec_.stationBed + stationDepth_));
         crest_ = std::max(crest_, spec_.stationBed);

@@ -22,6 +22,7 @@ struct OpenChannelSpec {
     // depth and velocity both imposed (the paper's supercritical inflow).
     bool followDepth = false;
     double followTime = 0.5;  // s
+    double width = 1;         // the channel's extent in y, m (3D: columns enter across it; 2D: per metre)
     double outletX = 0;       // particles past it are removed, m
     // Tailwater-level outlet (off when targetDepth == 0): fluid in the sink
     // zone [sinkX0, sinkX1] above the crest is removed; an integral controller
@@ -33,14 +34,16 @@ struct OpenChannelSpec {
 };
 
 // Water depth at section x from the water's volume in a window 3 d wide,
-// N d^2 / (3 d): robust to spray, unlike the highest particle. Block
-// particles count as water: a submerged block raises the surface over the
-// fixed bed by its own volume, and a depth of water alone would dip there.
-double depthAt(const Particles& p, double x, double spacing);
+// N d^2 / (3 d) (3D: N d^3 / (3 d width), width the channel's extent in y):
+// robust to spray, unlike the highest particle. Block particles count as
+// water: a submerged block raises the surface over the fixed bed by its own
+// volume, and a depth of water alone would dip there.
+double depthAt(const Particles& p, double x, double spacing, double width = 1.0);
 // What the volume of a water column counts: the water and the blocks in it.
 constexpr bool inWaterColumn(Kind k) { return isWater(k) || k == Kind::Block; }
-// Unit discharge through section x over the same window: sum u d^2 / (3 d), m^2/s.
-double dischargeAt(const Particles& p, double x, double spacing);
+// Unit discharge through section x over the same window: sum u d^2 / (3 d)
+// (3D: sum u d^3 / (3 d width)), m^2/s.
+double dischargeAt(const Particles& p, double x, double spacing, double width = 1.0);
 
 class OpenChannel {
 public:
@@ -71,7 +74,7 @@ public:
     void restore(const State& s);
 
 private:
-    void spawnColumn(Particles& p, double x) const;
+    long spawnColumn(Particles& p, double x) const;
     void follow(const Particles& p, double dt);
     void setFollowedDepth(double depth);
 

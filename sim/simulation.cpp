@@ -19,6 +19,7 @@ OpenChannelSpec openChannelSpec(const Channel& c) {
     o.depth = c.inflowDepth;
     o.velocity = c.inflowVelocity;
     o.bufferLayers = c.bufferLayers;
+    o.width = c.width;
     o.followDepth = c.subcriticalInflow;
     o.followTime = c.followTime;
     o.outletX = c.downstreamLength;
@@ -65,7 +66,7 @@ Simulation::Simulation(const Scene& scene, double endTime, std::optional<SimStat
     }
     solver_ = std::make_unique<Solver>(scene.fluid, std::move(initial), scene.domain);
     metrics_ = std::make_unique<Metrics>(scene, endTime);
-    if (!scene.probes.empty()) probes_ = std::make_unique<Probes>(scene.probes, scene.res, scene.fluid);
+    if (!scene.probes.empty()) probes_ = std::make_unique<Probes>(scene.probes, scene.res, scene.fluid, acrossWidth(scene));
     if (!resumed) return;
     if (static_cast<bool>(channel_) != resumed->channel.has_value() || static_cast<bool>(blocks_) != resumed->blocks.has_value() ||
         static_cast<bool>(probes_) == resumed->probes.is_null())

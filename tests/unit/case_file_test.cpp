@@ -125,6 +125,12 @@ TEST(CaseFile, DimensionIsCheckedFirst) {
     EXPECT_NE(errorOf(kTank, {"dimension=1"}).find("must be 2 or 3"), std::string::npos);
     // The extent in y is a 3D key: in a 2D case it is refused by name, not ignored.
     EXPECT_NE(errorOf(kTank, {"tank.depth=0.1"}).find("only a 3D case"), std::string::npos);
+    try {
+        buildScene(loadCaseTable(std::string(EMPS_SOURCE_DIR) + "/cases/drop_jet.toml", {"channel.width=0.1"}));
+        ADD_FAILURE() << "channel.width was accepted in 2D";
+    } catch (const CaseError& e) {
+        EXPECT_NE(std::string(e.what()).find("only a 3D case"), std::string::npos) << e.what();
+    }
 }
 
 TEST(CaseFile, LoadOptionsAreCheckedByKey) {

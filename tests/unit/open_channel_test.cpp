@@ -1,6 +1,7 @@
 // The open channel's inflow buffer: the paper's (supercritical) buffer keeps
 // its depth and velocity; the subcritical one follows the water downstream
 // of it and carries the imposed discharge exactly.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "fluid/open_channel.hpp"
@@ -9,12 +10,15 @@ namespace emps {
 namespace {
 
 constexpr double d = 0.005;
+// In 3D the channel is one spacing wide: one particle across, so that its
+// depths and discharges per unit width are the 2D ones.
+constexpr double kWidth = kDim == 3 ? d : 1.0;
 
 // Water of depth h on a flat bed from x0 to x1 (a particle per d^2, at rest).
 void addWater(Particles& p, double x0, double x1, double h) {
     for (double x = x0 + 0.5 * d; x < x1; x += d)
         for (double z = 0.5 * d; z < h; z += d) {
-            Vec pos = Vec::Zero();
+            Vec pos = Vec::Constant(0.5 * d);  // 3D: the middle of the width
             pos[0] = x;
             pos[kUp] = z;
             p.add(pos, Vec::Zero(), Kind::Fluid);
@@ -28,6 +32,7 @@ OpenChannelSpec spec(bool follow) {
     s.velocity = 0.4;  // q = 0.02 m^2/s
     s.bufferLayers = 4;
     s.outletX = 1.0;
+    s.width = kWidth;
     s.followDepth = follow;
     s.followTime = 0.01;
     return s;
@@ -77,5 +82,29 @@ TEST(OpenChannel, SubcriticalDepthSurvivesACheckpoint) {
     EXPECT_DOUBLE_EQ(resumed.inflowVelocity(), oc.inflowVelocity());
 }
 
+
+// A new column enters across the whole width: in 3D one particle at each
+// lattice point (j + 1/2) d across it, each with the column's layers.
+TEST(OpenChannel, ColumnsEnterAcrossTheWidth) {
+    OpenChannelSpec s = spec(false);
+    const int across = kDim == 3 ? 4 : 1;
+    s.width = kDim == 3 ? across * d : 1.0;
+    OpenChannel oc(s, d);
+    Particles p;
+    oc.initialise(p);
+    const int steps = static_cast<int>(std::ceil(d / (s.velocity * 1e-4))) + 1;  // one spacing's advance
+    for (int k = 0; k < steps; ++k) oc.afterStep(p, 1e-4);
+    const int layers = static_cast<int>(std::lround(s.depth / d));
+    ASSERT_EQ(p.size(), static_cast<std::size_t>(layers * across));
+    EXPECT_EQ(oc.added(), layers * across);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        EXPECT_EQ(p.kind[i], Kind::Inflow);
+        if (kDim == 3) {
+            EXPECT_NEAR(std::fmod(p.pos[i][1], d), 0.5 * d, 1e-12);
+            EXPECT_GT(p.pos[i][1], 0.0);
+            EXPECT_LT(p.pos[i][1], s.width);
+        }
+    }
+}
 }  // namespace
 }  // namespace emps

@@ -1,6 +1,6 @@
 // The scene builders in 3D (linked to the 3D libraries, run as 3d:...): the
-// tank's box of walls, blocks oriented by quaternions, and the scenes and
-// parts without a 3D layout refused.
+// tank's box of walls, the channel between its side walls, blocks oriented
+// by quaternions, and the parts without a 3D layout refused.
 #include <gtest/gtest.h>
 #include <string>
 #include <vector>
@@ -49,10 +49,24 @@ TEST(Scene3D, TankIsABoxOfWallsAroundItsWater) {
     EXPECT_LT(wallHi[2], 0.12);  // the walls end at their height: the top is open
 }
 
+// The drop-jet channel in 3D: every shape spans the width, with a side wall
+// on either side; the initial water lies between them.
+TEST(Scene3D, ChannelLiesBetweenItsSideWalls) {
+    const Scene s = buildScene(loadCaseTable(std::string(EMPS_SOURCE_DIR) + "/cases/3d/drop_jet.toml", {}));
+    ASSERT_TRUE(s.channel);
+    EXPECT_DOUBLE_EQ(s.channel->width, 0.1);
+    EXPECT_DOUBLE_EQ(acrossWidth(s), 0.1);
+    int sides = 0;
+    for (const auto& sh : s.geometry.solids) sides += sh.name == "channel.side_front" || sh.name == "channel.side_back";
+    EXPECT_EQ(sides, 2);
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+        if (s.particles.kind[i] == Kind::Fluid) {
+            EXPECT_GT(s.particles.pos[i][1], 0.0);
+            EXPECT_LT(s.particles.pos[i][1], 0.1);
+        }
+}
+
 TEST(Scene3D, WhatHasNo3DLayoutIsRefusedByKey) {
-    const std::string jet = std::string(EMPS_SOURCE_DIR) + "/cases/drop_jet.toml";
-    const std::string e = errorOf(jet, {"dimension=3", "gravity=[0.0, 0.0, -9.81]"});
-    EXPECT_NE(e.find("'drop_jet' has no 3D layout"), std::string::npos) << e;
     const std::string layers = errorOf(kCase, {"block_layers=[{x_start=0.02, x_end=0.1}]"});
     EXPECT_NE(layers.find("block_layers"), std::string::npos) << layers;
     EXPECT_NE(layers.find("no 3D layout"), std::string::npos) << layers;
