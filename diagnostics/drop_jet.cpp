@@ -45,10 +45,31 @@ DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
     grid_.nz = static_cast<int>(std::ceil((ch_.wallHeight + ch_.bedDrop) / grid_.cell));
     faceBins_ = std::max(1, static_cast<int>(std::lround(ch_.stepHeight / d_)));
     faceSums_.assign(static_cast<std::size_t>(faceBins_), 0.0);
+    faceBin_.assign(static_cast<std::size_t>(faceBins_), 0.0);
     const std::size_t cells = static_cast<std::size_t>(grid_.nx * grid_.nz);
     gu_.assign(cells, 0.0);
     gw_.assign(cells, 0.0);
     gn_.assign(cells, 0.0);
+}
+
+// The step face's load from the forces of the step just taken, read before
+// the open channel adds or removes particles: after that the force list no
+// longer matches the particles (index by index, or even in length).
+void DropJetDiagnostics::readLoads(const Solver& s) {
+    const auto& p = s.particles();
+    const auto& f = s.boundaryForce();
+    if (f.size() != p.size()) throw std::logic_error("drop-jet diagnostics: the boundary forces were not summed on a sampling step");
+    face_ = 0;
+    std::fill(faceBin_.begin(), faceBin_.end(), 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec& x = p.pos[i];
+        if (isWater(p.kind[i]) || x[0] >= 0 || x[0] <= -scene_.geometry.wallThickness || x[kUp] <= 0 || x[kUp] >= ch_.stepHeight)
+            continue;
+        if (kDim == 3 && (x[1] <= 0 || x[1] >= width_)) continue;  // 3D: the face between the side walls
+        face_ -= f[i][0];  // the pool pushes the step face upstream (-x): reported as a positive load
+        const int b = std::min(faceBins_ - 1, static_cast<int>(x[kUp] / ch_.stepHeight * faceBins_));
+        faceBin_[static_cast<std::size_t>(b)] -= f[i][0];
+    }
 }
 
 void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
@@ -62,10 +83,6 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
     // Discharge just downstream of the inflow buffer; depth at the station.
     const double q = dischargeAt(p, oc.spec().inletX + (ch_.bufferLayers + kDischargeSectionGap) * d_, d_, width_);
     const double tail = depthAt(p, ch_.tailwaterStation, d_, width_);
-    double face = 0;
-    std::vector<double> faceBin(static_cast<std::size_t>(faceBins_), 0.0);
-    const auto& f = s.boundaryForce();
-    const bool forces = f.size() == p.size();
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec& x = p.pos[i];
         // The surface over the fixed bed: water and the (submerged) blocks in it (depthAt says why).
@@ -84,11 +101,6 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
                     gn_[c] += 1;
                 }
             }
-        } else if (forces && x[0] < 0 && x[0] > -scene_.geometry.wallThickness && x[kUp] > 0 && x[kUp] < ch_.stepHeight &&
-                   (kDim == 2 || (x[1] > 0 && x[1] < width_))) {  // 3D: the face between the side walls
-            face -= f[i][0];  // the pool pushes the step face upstream (-x): reported as a positive load
-            const int b = std::min(faceBins_ - 1, static_cast<int>(x[kUp] / ch_.stepHeight * faceBins_));
-            faceBin[static_cast<std::size_t>(b)] -= f[i][0];
         }
     }
     qInOut_ += q;
@@ -98,8 +110,8 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
         for (int b = 0; b < nBins_; ++b) depthSum_[static_cast<std::size_t>(b)] += depth[static_cast<std::size_t>(b)];
         qInSum_ += q;
         tailSum_ += tail;
-        faceSum_ += face;
-        for (int b = 0; b < faceBins_; ++b) faceSums_[static_cast<std::size_t>(b)] += faceBin[static_cast<std::size_t>(b)];
+        faceSum_ += face_;
+        for (int b = 0; b < faceBins_; ++b) faceSums_[static_cast<std::size_t>(b)] += faceBin_[static_cast<std::size_t>(b)];
         ++windowSamples_;
     }
     for (int b = 0; b < nBins_; ++b) blockSum_[static_cast<std::size_t>(b)] += depth[static_cast<std::size_t>(b)];

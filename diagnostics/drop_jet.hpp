@@ -16,6 +16,8 @@ class DropJetDiagnostics {
 public:
     DropJetDiagnostics(const Scene& scene, double endTime);
     bool samples(long step) const { return step % sampleEvery_ == 0; }
+    // On a sampling step: readLoads right after the fluid step, sample after the open channel.
+    void readLoads(const Solver& s);
     void sample(const Solver& s, const OpenChannel& oc);
     void atOutput(double t, std::map<std::string, Series>& series);
     // True once the flow is steady and the averaging window after it is full.
@@ -59,6 +61,8 @@ private:
     double qInSum_ = 0, tailSum_ = 0, faceSum_ = 0;
     int faceBins_ = 1;
     std::vector<double> faceSums_;  // the step face's load per height bin
+    double face_ = 0;               // this sample's load, and per height bin
+    std::vector<double> faceBin_;
     long removedAtStart_ = -1, removedLast_ = 0;
     double qInOut_ = 0, tailOut_ = 0;  // since the last output
     long outSamples_ = 0;

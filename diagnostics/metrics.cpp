@@ -118,6 +118,10 @@ void Metrics::addProfile(const Solver& s) {
     }
 }
 
+void Metrics::afterFluidStep(const Solver& s) {
+    if (jet_ && samples(s.steps())) jet_->readLoads(s);
+}
+
 void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
     time_ = s.time();
     if (!samples(s.steps())) return;

@@ -33,7 +33,10 @@ public:
     ~Metrics();
     // Whether step number `step` samples (and so needs the boundary forces).
     bool samples(long step) const;
-    // Called after every step; does work only on sampling steps.
+    // Called after every step, between them the open channel's; both do work
+    // only on sampling steps. afterFluidStep reads the loads on solids, whose
+    // forces index the particles as the fluid step left them.
+    void afterFluidStep(const Solver& s);
     void afterStep(const Solver& s, const OpenChannel* oc);
     // Called at every output time.
     void atOutput(const Solver& s);

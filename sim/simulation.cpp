@@ -84,13 +84,15 @@ Simulation::~Simulation() = default;
 // The coupled order: the fluid step (with the boundary loads summed where
 // blocks or a sampling diagnostic need them), then the blocks move under
 // those loads, then the open channel adds, releases and removes particles,
-// then the diagnostics and the probes sample the step's end state.
+// then the diagnostics and the probes sample the step's end state (the loads
+// on walls are read before the open channel changes the particle list).
 std::size_t Simulation::step() {
     solver_->setBoundaryForces(blocks_ || metrics_->samples(solver_->steps() + 1));
     solver_->step();
     const std::size_t advanced = solver_->particles().size();
     const double dt = scene_.fluid.dt;
     if (blocks_) blocks_->afterStep(solver_->editParticles(), solver_->boundaryForce(), dt, solver_->time());
+    metrics_->afterFluidStep(*solver_);
     if (channel_) channel_->afterStep(solver_->editParticles(), dt);
     metrics_->afterStep(*solver_, channel_.get());
     if (probes_) probes_->sample(solver_->particles(), blocks_ ? blocks_->lastForce() : kNoBlocks, solver_->time(), solver_->steps());
