@@ -4,6 +4,8 @@ import os
 import matplotlib.pyplot as plt
 import numpy as np
 
+from frames import side_view
+
 FLUID, WALL, DUMMY, BLOCK, INFLOW = 0, 1, 2, 3, 4
 # The paper's scene: its tailwater and eddy marks are drawn only for it.
 PAPER = {"channel.step_height": 0.10, "inflow.depth": 0.05, "inflow.velocity": 0.8}
@@ -18,7 +20,7 @@ def is_paper_scene(h5):
 def limits(frame, prof):
     """The view: the water's x range over the profile, z from below the
     lowest solid near the water (a scour hole shows) to above the surface."""
-    pos, kind = frame["position"][:], frame["kind"][:]
+    pos, kind = side_view(frame)[0], frame["kind"][:]
     water = pos[kind == FLUID]
     z_lo = min(pos[(kind == WALL) | (kind == DUMMY), 1].min(), water[:, 1].min()) if len(water) else -0.02
     z_hi = max(np.nanmax(prof[:, 1]), water[:, 1].max() if len(water) else 0.0)
@@ -26,9 +28,11 @@ def limits(frame, prof):
 
 
 def _solids(ax, frame):
-    """Walls in grey, blocks (where they were at the last frame) in brown."""
-    pos, kind = frame["position"][:], frame["kind"][:]
+    """Walls in grey, blocks (where they were at the last frame) in brown; in
+    3D those in the centre plane's slab (side_view)."""
+    (pos, seen), kind = side_view(frame), frame["kind"][:]
     for m, colour in (((kind == WALL) | (kind == DUMMY), "0.55"), (kind == BLOCK, "tab:brown")):
+        m = m & seen
         if m.any():
             ax.scatter(pos[m, 0], pos[m, 1], s=0.5, c=colour, marker="s")
 

@@ -16,6 +16,8 @@ import h5py  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from frames import side_view  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "..", "tests", "data")  # reference data shipped with the repository
 FLUID, WALL, DUMMY, BLOCK, INFLOW = 0, 1, 2, 3, 4
@@ -39,13 +41,14 @@ SOLIDS = ((WALL, "0.45", "wall"), (DUMMY, "0.8", "dummy"), (BLOCK, "tab:brown", 
 
 def draw_frame(ax, frame, values, lo, hi, size=1):
     """One frame: walls, blocks and the inflow buffer in colours of their own,
-    the water coloured by `values` (one per particle) from lo to hi."""
-    pos, kind = frame["position"][:], frame["kind"][:]
+    the water coloured by `values` (one per particle) from lo to hi; in 3D
+    the centre plane's slab (side_view)."""
+    (pos, seen), kind = side_view(frame), frame["kind"][:]
     for k, colour, name in SOLIDS:
-        m = kind == k
+        m = (kind == k) & seen
         if m.any():
             ax.scatter(pos[m, 0], pos[m, 1], s=size, c=colour, label=name)
-    water = kind == FLUID
+    water = (kind == FLUID) & seen
     return ax.scatter(pos[water, 0], pos[water, 1], s=size, c=values[water], cmap="viridis", vmin=lo, vmax=max(hi, lo + 1e-9))
 
 
@@ -68,7 +71,7 @@ def hydrostatic(out, s, h5):
     frames = last_frames(h5, 0.5)
     zs, ps = [], []
     for fr in frames:
-        pos, kind, p = fr["position"][:], fr["kind"][:], fr["pressure"][:]
+        pos, kind, p = side_view(fr)[0], fr["kind"][:], fr["pressure"][:]
         x0, x1 = pos[kind == WALL, 0].min(), pos[kind == WALL, 0].max()
         m = (kind == FLUID) & (np.abs(pos[:, 0] - 0.5 * (x0 + x1)) < 0.25 * (x1 - x0))
         zs.append(pos[m, 1])
