@@ -81,13 +81,13 @@ void buildDropJet(const CaseReader& in, Scene& s) {
     auto& g = s.geometry;
     g.wallThickness = t;
     // In 3D every shape spans the channel's width, with a side wall on either side.
+    double w = 1;  // the open space's extent in y, which acrossWidth reads back
     if constexpr (kDim == 3) {
-        c.width = in.positive("channel.width");
-        if (c.width < 2 * d) in.fail("channel.width", "must hold at least two particle spacings");
+        w = in.positive("channel.width");
+        if (w < 2 * d) in.fail("channel.width", "must hold at least two particle spacings");
     } else if (in.has("channel.width")) {
         in.fail("channel.width", "is the channel's extent in y, which only a 3D case (dimension = 3) has");
     }
-    const double w = c.width;
     auto box = [w](double x0, double z0, double x1, double z1) { return spanBox(x0, z0, x1, z1, 0.0, w); };
     // Named shapes: the raised upstream bed ends in the step face at x = 0.
     c.apronLength = in.nonNegative("channel.apron_length", 0.0);

@@ -16,9 +16,7 @@ namespace emps {
 
 // Still water in a tank (hydrostatic scene): the bed load and level metrics.
 struct StillTank {
-    double width = 0, depth = 0;  // m
-    double across = 1;            // m, the tank's inner extent in y (tank.depth, 3D); 2D: per metre
-    double bedArea() const { return width * across; }  // m^2 (2D: per metre of y)
+    double width = 0, depth = 0;  // m (in 3D the extent in y is acrossWidth's)
 };
 
 // A water column released against the tank's left wall (dam break): the surge front.
@@ -30,7 +28,6 @@ struct Column {
 struct Channel {
     double upstreamLength = 0, downstreamLength = 0, stepHeight = 0, wallHeight = 0;
     double apronLength = 0, bedDrop = 0;  // bed protection apron, and the lowered bed beyond it
-    double width = 1;  // m, the channel's extent in y (channel.width, 3D); 2D: per metre
     double inflowDepth = 0, inflowVelocity = 0;
     int bufferLayers = 4;
     bool subcriticalInflow = false;  // inflow.mode = "subcritical": discharge imposed, depth follows the water

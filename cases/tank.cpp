@@ -42,10 +42,9 @@ void buildHydrostatic(const CaseReader& in, Scene& s) {
     StillTank tank;
     const TankSize size = addTank(in, s);
     tank.width = size.width;
-    tank.across = size.across;
     tank.depth = in.positive("water.depth");
     if (tank.depth > s.geometry.open.hi[kUp]) in.fail("water.depth", "must not exceed tank.height");
-    s.geometry.water.push_back(spanBox(0.0, 0.0, tank.width, tank.depth, 0.0, tank.across));
+    s.geometry.water.push_back(spanBox(0.0, 0.0, tank.width, tank.depth, 0.0, size.across));
     s.velocityScale = std::sqrt(2.0 * std::abs(s.fluid.gravity[kUp]) * tank.depth);
     s.stillTank = tank;
 }

@@ -2,20 +2,24 @@
 
 namespace emps {
 
-namespace {
-// Flat rows of numbers: a vector's kDim components, an orientation (2D: the
-// angle; 3D: the quaternion w, x, y, z), a spin (2D: one number; 3D: three).
-void put(nlohmann::json& row, const Vec& v) {
-    for (int a = 0; a < kDim; ++a) row.push_back(v[a]);
-}
+std::vector<double> components(const Vec& v) { return {v.data(), v.data() + kDim}; }
 #if EMPS_DIM == 3
-void put(nlohmann::json& row, const Orientation& o) { row.insert(row.end(), {o.w(), o.x(), o.y(), o.z()}); }
-void putSpin(nlohmann::json& row, const Spin& w) { row.insert(row.end(), {w.x(), w.y(), w.z()}); }
-nlohmann::json spinJson(const Spin& w) { return {w.x(), w.y(), w.z()}; }
+std::vector<double> components(const Orientation& o) { return {o.w(), o.x(), o.y(), o.z()}; }
+std::vector<double> spinComponents(const Spin& w) { return {w.x(), w.y(), w.z()}; }
+#else
+std::vector<double> components(const Orientation& o) { return {o}; }
+std::vector<double> spinComponents(const Spin& w) { return {w}; }
+#endif
+
+namespace {
+void put(nlohmann::json& row, const std::vector<double>& numbers) {
+    for (double v : numbers) row.push_back(v);
+}
+// A single spin stands alone in 2D (a number) and as a list in 3D.
+#if EMPS_DIM == 3
+nlohmann::json spinJson(const Spin& w) { return spinComponents(w); }
 Spin spinFrom(const nlohmann::json& w) { return {w[0].get<double>(), w[1].get<double>(), w[2].get<double>()}; }
 #else
-void put(nlohmann::json& row, const Orientation& o) { row.push_back(o); }
-void putSpin(nlohmann::json& row, const Spin& w) { row.push_back(w); }
 nlohmann::json spinJson(const Spin& w) { return w; }
 Spin spinFrom(const nlohmann::json& w) { return w.get<double>(); }
 #endif
@@ -48,15 +52,15 @@ struct Reader {
 };
 
 nlohmann::json toJson(const RigidState& s) {
-#if EMPS_DIM == 3
     nlohmann::json row = nlohmann::json::array();
-    put(row, Vec(s.center));
-    put(row, s.orientation);
-    put(row, Vec(s.velocity));
+    put(row, components(Vec(s.center)));
+#if EMPS_DIM == 3
+    put(row, components(s.orientation));
 #else
-    nlohmann::json row = {s.center.x(), s.center.y(), s.angle, s.velocity.x(), s.velocity.y()};
+    put(row, components(s.angle));
 #endif
-    putSpin(row, s.angularVelocity);
+    put(row, components(Vec(s.velocity)));
+    put(row, spinComponents(s.angularVelocity));
     return row;
 }
 
@@ -86,7 +90,7 @@ nlohmann::json vecs(const std::vector<Vec>& v) {
     nlohmann::json out = nlohmann::json::array();
     for (const Vec& f : v) {
         nlohmann::json row = nlohmann::json::array();
-        put(row, f);
+        put(row, components(f));
         out.push_back(row);
     }
     return out;
@@ -105,12 +109,9 @@ nlohmann::json blocksToJson(const BlockCoupling::State& s) {
         nlohmann::json rows = nlohmann::json::array();
         for (const auto& r : h) {
             nlohmann::json row = {r.t};
-            put(row, r.center);
-            put(row, r.angle);
-            put(row, r.velocity);
-            putSpin(row, r.angularVelocity);
-            put(row, r.force);
-            putSpin(row, r.torque);
+            for (const auto& part : {components(r.center), components(r.angle), components(r.velocity),
+                                     spinComponents(r.angularVelocity), components(r.force), spinComponents(r.torque)})
+                put(row, part);
             row.insert(row.end(), {nlohmann::json(r.contact), numberOrNull(r.approach), numberOrNull(r.top)});
             rows.push_back(row);
         }

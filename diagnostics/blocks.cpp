@@ -51,19 +51,13 @@ void addIndicators(nlohmann::json& j, const BlockSpec& spec, const std::vector<B
     j["lift_coefficient"] = numberOrNull(q > 0 ? lift.mean() / (q * plan) : NAN);
 }
 
-std::vector<double> components(const Vec& v) { return {v.data(), v.data() + kDim}; }
-
 #if EMPS_DIM == 3
-std::vector<double> components(const Orientation& q) { return {q.w(), q.x(), q.y(), q.z()}; }
-std::vector<double> spinComponents(const Spin& w) { return {w.x(), w.y(), w.z()}; }
 // The turn from the initial orientation, rad: the angle of the rotation
 // between them, about whatever axis.
 double turnFrom(const Orientation& initial, const Orientation& now) {
     return Eigen::AngleAxisd(initial.conjugate() * now).angle();
 }
 #else
-std::vector<double> components(const Orientation& a) { return {a}; }
-std::vector<double> spinComponents(const Spin& w) { return {w}; }
 double turnFrom(const Orientation& initial, const Orientation& now) { return now - initial; }
 #endif
 

@@ -30,9 +30,9 @@ bool Metrics::done() const { return jet_ && jet_->done(); }
 
 // Inside the middle half of the tank's bed: along x, and in 3D along y too.
 bool Metrics::overMiddleHalf(const Vec& x) const {
-    const StillTank& t = *scene_.stillTank;
-    bool inside = x[0] > 0.25 * t.width && x[0] < 0.75 * t.width;
-    if constexpr (kDim == 3) inside = inside && x[1] > 0.25 * t.across && x[1] < 0.75 * t.across;
+    const double w = scene_.stillTank->width, across = acrossWidth(scene_);
+    bool inside = x[0] > 0.25 * w && x[0] < 0.75 * w;
+    if constexpr (kDim == 3) inside = inside && x[1] > 0.25 * across && x[1] < 0.75 * across;
     return inside;
 }
 
@@ -68,7 +68,7 @@ double Metrics::bedLoad(const Solver& s) const {
     double fz = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.kind[i] != Kind::Fluid && p.pos[i][kUp] < 0.0) fz += f[i][kUp];
-    return -fz / scene_.stillTank->bedArea();
+    return -fz / (scene_.stillTank->width * acrossWidth(scene_));
 }
 
 namespace {

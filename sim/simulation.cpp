@@ -12,14 +12,14 @@ namespace emps {
 namespace {
 const std::vector<Vec> kNoBlocks;
 
-OpenChannelSpec openChannelSpec(const Channel& c) {
+OpenChannelSpec openChannelSpec(const Channel& c, double width) {
     OpenChannelSpec o;
     o.inletX = -c.upstreamLength;
     o.inletBed = c.stepHeight;
     o.depth = c.inflowDepth;
     o.velocity = c.inflowVelocity;
     o.bufferLayers = c.bufferLayers;
-    o.width = c.width;
+    o.width = width;
     o.followDepth = c.subcriticalInflow;
     o.followTime = c.followTime;
     o.outletX = c.downstreamLength;
@@ -51,7 +51,7 @@ std::unique_ptr<BlockCoupling> makeBlocks(const Scene& scene) {
 Simulation::Simulation(const Scene& scene, double endTime, std::optional<SimState> resumed) : scene_(scene) {
     Particles initial = scene.particles;
     if (scene.channel) {
-        channel_ = std::make_unique<OpenChannel>(openChannelSpec(*scene.channel), scene.res.spacing);
+        channel_ = std::make_unique<OpenChannel>(openChannelSpec(*scene.channel, acrossWidth(scene)), scene.res.spacing);
         channel_->initialise(initial);
     }
     if (scene.rigid) {

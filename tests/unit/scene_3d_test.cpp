@@ -29,7 +29,7 @@ TEST(Scene3D, TankIsABoxOfWallsAroundItsWater) {
     const Scene s = buildScene(loadCaseTable(kCase, {}));
     ASSERT_TRUE(s.stillTank);
     EXPECT_EQ(s.particles.count(Kind::Fluid), 30u * 15u * 15u);  // 0.15 x 0.075 x 0.075 m at d = 5 mm
-    EXPECT_DOUBLE_EQ(s.stillTank->bedArea(), 0.15 * 0.075);
+    EXPECT_DOUBLE_EQ(s.stillTank->width * acrossWidth(s), 0.15 * 0.075);
     const double d = s.fluid.spacing;
     Vec lo = Vec::Constant(1e9), hi = Vec::Constant(-1e9);
     Vec wallLo = lo, wallHi = hi;
@@ -54,7 +54,6 @@ TEST(Scene3D, TankIsABoxOfWallsAroundItsWater) {
 TEST(Scene3D, ChannelLiesBetweenItsSideWalls) {
     const Scene s = buildScene(loadCaseTable(std::string(EMPS_SOURCE_DIR) + "/cases/3d/drop_jet.toml", {}));
     ASSERT_TRUE(s.channel);
-    EXPECT_DOUBLE_EQ(s.channel->width, 0.1);
     EXPECT_DOUBLE_EQ(acrossWidth(s), 0.1);
     int sides = 0;
     for (const auto& sh : s.geometry.solids) sides += sh.name == "channel.side_front" || sh.name == "channel.side_back";
