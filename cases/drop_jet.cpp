@@ -38,6 +38,13 @@ JetDiagnostics readDiagnostics(const CaseReader& in, const Channel& c, double d,
     readRange(in, "diagnostics.surface_roller_x", j.rollerX0, j.rollerX1);
     if (c.tailwaterStation <= 0 || c.tailwaterStation >= c.downstreamLength)
         in.fail("diagnostics.tailwater_station", "must lie on the downstream bed (0 < x < downstream_length)");
+    j.momentumX1 = c.tailwaterStation;
+    readRange(in, "diagnostics.momentum_sections", j.momentumX0, j.momentumX1);
+    const double buffer = -c.upstreamLength + (c.bufferLayers + 1) * d;
+    if (!(j.momentumX0 > buffer && j.momentumX0 < 0 && j.momentumX1 > 0 && j.momentumX1 < c.downstreamLength))
+        in.fail("diagnostics.momentum_sections", fmt::format("must be [x_up, x_down] with x_up over the upstream bed past the "
+                                                             "inflow buffer ({:.4g} < x_up < 0) and x_down over the "
+                                                             "downstream bed (0 < x_down < {:.4g})", buffer, c.downstreamLength));
     return j;
 }
 }  // namespace

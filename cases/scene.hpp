@@ -52,6 +52,7 @@ struct JetDiagnostics {
     double eddyThreshold = 0.6366;    // |Gamma1| a local peak must exceed to be an eddy centre (2/pi)
     double jetX0 = 0.1, jetX1 = 0.5, jetHeight = 0.02;  // m, the bottom jet's window: lowest cells over x0..x1
     double rollerX0 = 0.15, rollerX1 = 0.35;             // m, the surface roller's window: top cells over x0..x1
+    double momentumX0 = -0.1, momentumX1 = 0;  // m, the momentum balance's sections (x1: the tailwater station)
 };
 
 // [[blocks]] and [rigid]: rigid blocks (coupling/), in any scene.

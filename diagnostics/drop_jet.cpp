@@ -52,24 +52,41 @@ DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
     gn_.assign(cells, 0.0);
 }
 
-// The step face's load from the forces of the step just taken, read before
+// The loads on solids from the forces of the step just taken, read before
 // the open channel adds or removes particles: after that the force list no
-// longer matches the particles (index by index, or even in length).
+// longer matches the particles (index by index, or even in length). The
+// step face's, and the streamwise load on every other solid between the
+// momentum balance's sections (bed, side walls, blocks).
 void DropJetDiagnostics::readLoads(const Solver& s) {
     const auto& p = s.particles();
     const auto& f = s.boundaryForce();
     if (f.size() != p.size()) throw std::logic_error("drop-jet diagnostics: the boundary forces were not summed on a sampling step");
-    face_ = 0;
+    face_ = others_ = 0;
     std::fill(faceBin_.begin(), faceBin_.end(), 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec& x = p.pos[i];
-        if (isWater(p.kind[i]) || x[0] >= 0 || x[0] <= -scene_.geometry.wallThickness || x[kUp] <= 0 || x[kUp] >= ch_.stepHeight)
-            continue;
-        if (kDim == 3 && (x[1] <= 0 || x[1] >= width_)) continue;  // 3D: the face between the side walls
-        face_ -= f[i][0];  // the pool pushes the step face upstream (-x): reported as a positive load
-        const int b = std::min(faceBins_ - 1, static_cast<int>(x[kUp] / ch_.stepHeight * faceBins_));
-        faceBin_[static_cast<std::size_t>(b)] -= f[i][0];
+        if (isWater(p.kind[i])) continue;
+        const bool face = x[0] < 0 && x[0] > -scene_.geometry.wallThickness && x[kUp] > 0 && x[kUp] < ch_.stepHeight &&
+                          (kDim == 2 || (x[1] > 0 && x[1] < width_));  // 3D: the face between the side walls
+        if (face) {
+            face_ -= f[i][0];  // the pool pushes the step face upstream (-x): reported as a positive load
+            const int b = std::min(faceBins_ - 1, static_cast<int>(x[kUp] / ch_.stepHeight * faceBins_));
+            faceBin_[static_cast<std::size_t>(b)] -= f[i][0];
+        } else if (x[0] > spec_.momentumX0 && x[0] < spec_.momentumX1) {
+            others_ += f[i][0];
+        }
     }
+}
+
+// The streamwise momentum flux through the section at xs, per width (N/m):
+// the integral of p + rho u^2 over the flow's depth, from the water particles
+// within d/2 of the section, each standing for its volume over a slab d thick.
+double DropJetDiagnostics::momentumFlux(const Particles& p, double xs) const {
+    const double rho = scene_.fluid.density;
+    double sum = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - xs) < 0.5 * d_) sum += p.pressure[i] + rho * p.vel[i][0] * p.vel[i][0];
+    return sum * volume_ / d_;
 }
 
 void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
@@ -111,6 +128,9 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
         qInSum_ += q;
         tailSum_ += tail;
         faceSum_ += face_;
+        othersSum_ += others_;
+        fluxUpSum_ += momentumFlux(p, spec_.momentumX0);
+        fluxDownSum_ += momentumFlux(p, spec_.momentumX1);
         for (int b = 0; b < faceBins_; ++b) faceSums_[static_cast<std::size_t>(b)] += faceBin_[static_cast<std::size_t>(b)];
         ++windowSamples_;
     }
@@ -162,6 +182,7 @@ void DropJetDiagnostics::fields(Self& s, F&& f) {
     f("block_samples", s.blockSamples_), f("block_start", s.blockStart_), f("steady_blocks", s.steadyBlocks_);
     f("steady_since", s.steadySince_), f("gu", s.gu_), f("gw", s.gw_), f("gn", s.gn_), f("q_in_sum", s.qInSum_);
     f("tail_sum", s.tailSum_), f("face_sum", s.faceSum_), f("face_sums", s.faceSums_), f("removed_at_start", s.removedAtStart_);
+    f("others_sum", s.othersSum_), f("flux_up_sum", s.fluxUpSum_), f("flux_down_sum", s.fluxDownSum_);
     f("removed_last", s.removedLast_), f("q_in_out", s.qInOut_), f("tail_out", s.tailOut_);
     f("out_samples", s.outSamples_), f("removed_at_output", s.removedAtOutput_), f("last_output_time", s.lastOutputTime_);
 }
@@ -189,7 +210,7 @@ void DropJetDiagnostics::restore(const nlohmann::json& j) {
     std::fill(gw_.begin(), gw_.end(), 0.0);
     std::fill(gn_.begin(), gn_.end(), 0.0);
     std::fill(faceSums_.begin(), faceSums_.end(), 0.0);
-    qInSum_ = tailSum_ = faceSum_ = 0;
+    qInSum_ = tailSum_ = faceSum_ = othersSum_ = fluxUpSum_ = fluxDownSum_ = 0;
     windowSamples_ = 0;
     removedAtStart_ = -1;
 }
@@ -234,6 +255,15 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     for (int b = 0; b < faceBins_; ++b)
         faceProfile.push_back({(b + 0.5) * hs / faceBins_, faceSums_[static_cast<std::size_t>(b)] / n / width_ / (hs / faceBins_)});
     j["step_face_pressure"] = faceProfile;
+    // The run's own momentum balance of the water between two sections:
+    // face + others on the water = flux_down - flux_up, where the solids
+    // take -others (others_: the water's push on them downstream).
+    const double up = fluxUpSum_ / n, down = fluxDownSum_ / n, others = othersSum_ / n / width_;
+    j["momentum_balance"] = {{"sections", {spec_.momentumX0, spec_.momentumX1}},
+                             {"flux_up", up},
+                             {"flux_down", down},
+                             {"other_solids_streamwise_load", others},
+                             {"step_face_force", down - up + others}};
     j["steady"] = steadySince_ >= 0;
     j["steady_since"] = steadySince_ >= 0 ? nlohmann::json(steadySince_) : nlohmann::json(nullptr);
     j["outlet"] = ch_.outlet;

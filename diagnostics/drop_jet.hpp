@@ -33,6 +33,7 @@ private:
     template <class Self, class F>
     static void fields(Self& s, F&& f);
     void checkSteady(double t);
+    double momentumFlux(const Particles& p, double xs) const;
 
     const Scene& scene_;
     const Channel& ch_;
@@ -61,6 +62,8 @@ private:
     double qInSum_ = 0, tailSum_ = 0, faceSum_ = 0;
     int faceBins_ = 1;
     std::vector<double> faceSums_;  // the step face's load per height bin
+    double othersSum_ = 0, fluxUpSum_ = 0, fluxDownSum_ = 0;  // the momentum balance (finish says how)
+    double others_ = 0;             // this sample's streamwise load on the other solids between the sections
     double face_ = 0;               // this sample's load, and per height bin
     std::vector<double> faceBin_;
     long removedAtStart_ = -1, removedLast_ = 0;

@@ -102,8 +102,12 @@ TEST(CaseFile, DiagnosticsWindowsAreKeysWithChecks) {
     EXPECT_EQ(s.jetDiagnostics->regionX1, 0.5);
     EXPECT_EQ(s.jetDiagnostics->profileBin, 0.02);
     EXPECT_EQ(s.jetDiagnostics->jetX0, 0.1);  // the default
+    EXPECT_EQ(s.jetDiagnostics->momentumX1, s.channel->tailwaterStation);
+    // The momentum sections: one on each side of the drop, the upstream one past the inflow buffer.
     for (const std::string bad : {"diagnostics.judged_region=[0.8, -0.1]", "diagnostics.bottom_jet_x=[0.1]",
-                                  "diagnostics.sample_interval=1e-6", "outlet.control_time=0"}) {
+                                  "diagnostics.sample_interval=1e-6", "outlet.control_time=0",
+                                  "diagnostics.momentum_sections=[0.1, 0.7]", "diagnostics.momentum_sections=[-0.39, 0.7]",
+                                  "diagnostics.momentum_sections=[-0.1, 2.0]"}) {
         const std::string key = bad.substr(0, bad.find('='));
         try {
             buildScene(loadCaseTable(path, {bad, "outlet.type=\"level\"", "outlet.target_depth=0.11",
