@@ -63,7 +63,7 @@ gtest_discover_tests(paper_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "k
 
 emps_case_test(long_tests validation/drop_jet_long_test.cpp validation/held_block_long_test.cpp)
 gtest_discover_tests(long_tests PROPERTIES LABELS long TIMEOUT 3600)
-emps_case_test(long_tests_3d SUFFIX 3d validation/blocks_3d_long_test.cpp)
+emps_case_test(long_tests_3d SUFFIX 3d validation/blocks_3d_long_test.cpp validation/drop_jet_3d_long_test.cpp)
 gtest_discover_tests(long_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS long TIMEOUT 3600)
 
 # Stability under stress (docs/stability.md): `./emps test -L stress`; the
