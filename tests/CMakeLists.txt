@@ -54,6 +54,8 @@ gtest_discover_tests(validation_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
 
 emps_case_test(regression_tests regression/regression_test.cpp regression/interrupt_test.cpp regression/restart_test.cpp)
 gtest_discover_tests(regression_tests PROPERTIES LABELS regression)
+emps_case_test(regression_tests_3d SUFFIX 3d regression/restart_3d_test.cpp)
+gtest_discover_tests(regression_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
 
 # The paper's case as shipped, in the default suite (about 3 minutes).
 emps_case_test(paper_tests validation/drop_jet_paper_test.cpp)
