@@ -79,14 +79,16 @@ void DropJetDiagnostics::readLoads(const Solver& s) {
 }
 
 // The streamwise momentum flux through the section at xs, per width (N/m):
-// the integral of p + rho u^2 over the flow's depth, from the water particles
-// within d/2 of the section, each standing for its volume over a slab d thick.
-double DropJetDiagnostics::momentumFlux(const Particles& p, double xs) const {
+// the integrals of p and of rho u^2 over the flow's depth, from the water
+// particles within d/2 of the section, each standing for its volume over a
+// slab d thick.
+std::array<double, 2> DropJetDiagnostics::momentumFlux(const Particles& p, double xs) const {
     const double rho = scene_.fluid.density;
-    double sum = 0;
+    double pressure = 0, momentum = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-        if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - xs) < 0.5 * d_) sum += p.pressure[i] + rho * p.vel[i][0] * p.vel[i][0];
-    return sum * volume_ / d_;
+        if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - xs) < 0.5 * d_)
+            pressure += p.pressure[i], momentum += rho * p.vel[i][0] * p.vel[i][0];
+    return {pressure * volume_ / d_, momentum * volume_ / d_};
 }
 
 void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
@@ -129,8 +131,8 @@ void DropJetDiagnostics::sample(const Solver& s, const OpenChannel& oc) {
         tailSum_ += tail;
         faceSum_ += face_;
         othersSum_ += others_;
-        fluxUpSum_ += momentumFlux(p, spec_.momentumX0);
-        fluxDownSum_ += momentumFlux(p, spec_.momentumX1);
+        const auto up = momentumFlux(p, spec_.momentumX0), down = momentumFlux(p, spec_.momentumX1);
+        for (int k = 0; k < 2; ++k) fluxUpSum_[k] += up[k], fluxDownSum_[k] += down[k];
         for (int b = 0; b < faceBins_; ++b) faceSums_[static_cast<std::size_t>(b)] += faceBin_[static_cast<std::size_t>(b)];
         ++windowSamples_;
     }
@@ -210,7 +212,8 @@ void DropJetDiagnostics::restore(const nlohmann::json& j) {
     std::fill(gw_.begin(), gw_.end(), 0.0);
     std::fill(gn_.begin(), gn_.end(), 0.0);
     std::fill(faceSums_.begin(), faceSums_.end(), 0.0);
-    qInSum_ = tailSum_ = faceSum_ = othersSum_ = fluxUpSum_ = fluxDownSum_ = 0;
+    qInSum_ = tailSum_ = faceSum_ = othersSum_ = 0;
+    fluxUpSum_ = fluxDownSum_ = {0, 0};
     windowSamples_ = 0;
     removedAtStart_ = -1;
 }
@@ -258,10 +261,13 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     // The run's own momentum balance of the water between two sections:
     // face + others on the water = flux_down - flux_up, where the solids
     // take -others (others_: the water's push on them downstream).
-    const double up = fluxUpSum_ / n, down = fluxDownSum_ / n, others = othersSum_ / n / width_;
+    const double up = (fluxUpSum_[0] + fluxUpSum_[1]) / n, down = (fluxDownSum_[0] + fluxDownSum_[1]) / n;
+    const double others = othersSum_ / n / width_;
     j["momentum_balance"] = {{"sections", {spec_.momentumX0, spec_.momentumX1}},
                              {"flux_up", up},
                              {"flux_down", down},
+                             {"pressure_up", fluxUpSum_[0] / n},
+                             {"pressure_down", fluxDownSum_[0] / n},
                              {"other_solids_streamwise_load", others},
                              {"step_face_force", down - up + others}};
     j["steady"] = steadySince_ >= 0;

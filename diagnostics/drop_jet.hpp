@@ -3,6 +3,7 @@
 // discharges, tailwater depth, eddies of the mean flow, force on the step
 // face, and whether (and since when) the flow is steady. What is averaged
 // where comes from the scene's JetDiagnostics ([diagnostics] keys).
+#include <array>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -33,7 +34,7 @@ private:
     template <class Self, class F>
     static void fields(Self& s, F&& f);
     void checkSteady(double t);
-    double momentumFlux(const Particles& p, double xs) const;
+    std::array<double, 2> momentumFlux(const Particles& p, double xs) const;  // {pressure, rho u^2} parts
 
     const Scene& scene_;
     const Channel& ch_;
@@ -62,7 +63,8 @@ private:
     double qInSum_ = 0, tailSum_ = 0, faceSum_ = 0;
     int faceBins_ = 1;
     std::vector<double> faceSums_;  // the step face's load per height bin
-    double othersSum_ = 0, fluxUpSum_ = 0, fluxDownSum_ = 0;  // the momentum balance (finish says how)
+    double othersSum_ = 0;  // the momentum balance (finish says how)
+    std::array<double, 2> fluxUpSum_{}, fluxDownSum_{};
     double others_ = 0;             // this sample's streamwise load on the other solids between the sections
     double face_ = 0;               // this sample's load, and per height bin
     std::vector<double> faceBin_;
