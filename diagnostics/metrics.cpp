@@ -71,6 +71,24 @@ double Metrics::bedLoad(const Solver& s) const {
     return -fz / (scene_.stillTank->width * acrossWidth(scene_));
 }
 
+// The horizontal load on the tank's end walls per unit width across (N/m),
+// the mean of the two: the streamwise pair forces of the fluid on the wall
+// particles above the bed (x < 0 and x > tank width). Still water gives
+// rho g H^2 / 2.
+double Metrics::endWallLoad(const Solver& s) const {
+    const auto& p = s.particles();
+    const auto& f = s.boundaryForce();
+    if (f.size() != p.size()) return 0.0;
+    const double w = scene_.stillTank->width;
+    double out = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] == Kind::Fluid || p.pos[i][kUp] <= 0.0) continue;
+        if (p.pos[i][0] < 0.0) out -= f[i][0];
+        if (p.pos[i][0] > w) out += f[i][0];
+    }
+    return 0.5 * out / acrossWidth(scene_);
+}
+
 namespace {
 // Free-surface level of the tank (m): the mean top edge of the fluid columns
 // (width d) in the outer fifths of the tank, away from anything floating in the middle.
@@ -131,6 +149,7 @@ void Metrics::afterStep(const Solver& s, const OpenChannel* oc) {
         if (s.time() >= 0.5 * endTime_) {
             probeSum_ += bottomProbe(s);
             loadSum_ += lastLoad_;
+            endWallSum_ += endWallLoad(s);
             levelSum_ += waterLevel(s, scene_.stillTank->width, scene_.res.spacing);
             addProfile(s);
             ++samples_;
@@ -152,7 +171,7 @@ void Metrics::atOutput(const Solver& s) {
 
 nlohmann::json Metrics::state() const {
     nlohmann::json j = {{"series", series_}, {"probe_sum", probeSum_}, {"load_sum", loadSum_}, {"last_load", lastLoad_},
-                        {"level_sum", levelSum_}, {"samples", samples_}, {"end_time", endTime_}, {"time", time_}};
+                        {"level_sum", levelSum_}, {"end_wall_sum", endWallSum_}, {"samples", samples_}, {"end_time", endTime_}, {"time", time_}};
     if (jet_) j["drop_jet"] = jet_->state();
     if (!profileSum_.empty()) j["profile"] = {{"sum", profileSum_}, {"count", profileCount_}};
     return j;
@@ -164,6 +183,7 @@ void Metrics::restore(const nlohmann::json& j) {
     j.at("load_sum").get_to(loadSum_);
     j.at("last_load").get_to(lastLoad_);
     j.at("level_sum").get_to(levelSum_);
+    j.at("end_wall_sum").get_to(endWallSum_);
     j.at("samples").get_to(samples_);
     j.at("time").get_to(time_);
     if (jet_) jet_->restore(j.at("drop_jet"));
@@ -177,7 +197,7 @@ void Metrics::restore(const nlohmann::json& j) {
             throw CaseError(fmt::format("--resume: with this end time the bottom pressure is averaged from {:.6g} s, "
                                         "before the checkpoint at {:.6g} s; choose an end later than {:.6g} s",
                                         0.5 * endTime_, time_, 2 * time_));
-        probeSum_ = loadSum_ = levelSum_ = 0;
+        probeSum_ = loadSum_ = levelSum_ = endWallSum_ = 0;
         samples_ = 0;
         profileSum_.clear();
         profileCount_.clear();
@@ -192,6 +212,8 @@ void Metrics::finish(nlohmann::json& summary, std::vector<NamedArray>& arrays) c
         summary["bottom_pressure_probe"] = samples_ ? probeSum_ / samples_ : 0.0;
         summary["bottom_pressure_expected"] = rho * g * scene_.stillTank->depth;
         summary["water_depth"] = scene_.stillTank->depth;
+        summary["end_wall_load"] = samples_ ? endWallSum_ / samples_ : 0.0;
+        summary["end_wall_load_expected"] = 0.5 * rho * g * scene_.stillTank->depth * scene_.stillTank->depth;
         nlohmann::json profile = nlohmann::json::array();
         for (std::size_t k = 0; k < profileSum_.size(); ++k)
             if (profileCount_[k] > 0) profile.push_back({(k + 0.5) * scene_.res.spacing, profileSum_[k] / profileCount_[k]});

@@ -52,6 +52,7 @@ private:
     bool overMiddleHalf(const Vec& x) const;
     double bottomProbe(const Solver& s) const;
     double bedLoad(const Solver& s) const;
+    double endWallLoad(const Solver& s) const;
     double front(const Solver& s) const;
     void addProfile(const Solver& s);
 
@@ -59,7 +60,7 @@ private:
     double endTime_;
     static constexpr long kSampleEvery = 10;  // steps: the still tank changes slowly, and a sample costs a pass
     std::map<std::string, Series> series_;
-    double probeSum_ = 0, loadSum_ = 0, lastLoad_ = 0, levelSum_ = 0;
+    double probeSum_ = 0, loadSum_ = 0, lastLoad_ = 0, levelSum_ = 0, endWallSum_ = 0;
     std::vector<double> profileSum_, profileCount_;  // still tank: pressure per layer of height d
     long samples_ = 0;
     double time_ = 0;  // of the last step seen

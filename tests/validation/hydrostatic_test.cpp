@@ -34,6 +34,12 @@ TEST(Hydrostatic, BottomPressureMatchesRhoGH) {
     // Measured at d = 5 mm: +8.3..+9.5% over the same four realisations.
     const double probe = r.summary["bottom_pressure_probe"];
     EXPECT_NEAR(probe / expected, 1.0, 0.10) << "probe " << probe << " Pa";
+    // The end walls' horizontal load against rho g H^2 / 2, here also only
+    // against gross errors (a load summed over the wrong particles or
+    // samples is tens of percent off); the 1% criterion is a known
+    // discrepancy (below). Measured: -2.7%.
+    const double wall = r.summary["end_wall_load"], wallExpected = r.summary["end_wall_load_expected"];
+    EXPECT_NEAR(wall / wallExpected, 1.0, 0.10) << "end wall load " << wall << " N/m";
 }
 
 TEST(Hydrostatic, StaysStillAndInside) {
@@ -120,4 +126,19 @@ TEST(HydrostaticKnownDiscrepancy, PressureProfileAndBedProbeWithinOnePercent) {
     EXPECT_LT(e.rms, 0.01);
     EXPECT_LT(e.worstJump, 0.01);
     EXPECT_NEAR(probe, 1.0, 0.01);
+}
+
+// The end walls' horizontal load within 1% of rho g H^2 / 2, as the bed's
+// load is within 1% of rho g H: neither the paper's scheme (-2.7%) nor the
+// load options (-1.3%) meet it (docs/validation.md, "The step face's load").
+TEST(HydrostaticKnownDiscrepancy, EndWallLoadWithinOnePercent) {
+    const RunResult options = cases_test::runCase("hydrostatic.toml", {"numerics.density=\"continuity\"",
+                                                                       "numerics.wall_pressure=\"extrapolated\"",
+                                                                       "numerics.gradient=\"renormalized\""});
+    for (const RunResult* r : {&tank(), &options}) {
+        ASSERT_EQ(r->status, "ok");
+        const double wall = r->summary["end_wall_load"], expected = r->summary["end_wall_load_expected"];
+        std::printf("end wall load %.2f N/m, rho g H^2 / 2 %.2f N/m (%+.2f%%)\n", wall, expected, 100 * (wall / expected - 1));
+        EXPECT_NEAR(wall / expected, 1.0, 0.01);
+    }
 }
