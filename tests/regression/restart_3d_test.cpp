@@ -3,7 +3,6 @@
 // and resumed equals the run that went through, bit for bit; a 3D block's
 // quaternion state comes back within the tolerance Bullet's lost contact
 // cache allows (restart_test.cpp says why).
-#include "app/checkpoint.hpp"
 #include "restart_support.hpp"
 
 using namespace emps;
@@ -14,17 +13,7 @@ using namespace emps::restart_test;
 TEST(Restart3D, StoppedAndResumedChannelEqualsUninterrupted) {
     const std::vector<std::string> jet = {"time.output_interval=0.025", "time.checkpoint_interval=0.05",
                                           "diagnostics.average_window=0.025"};
-    const std::string a = tempDir("jet3_a"), b = tempDir("jet3_b");
-    const RunResult whole = runInto(a, "3d/drop_jet.toml", jet, 0.1);
-    ASSERT_EQ(whole.status, "ok");
-    ASSERT_EQ(runInto(b, "3d/drop_jet.toml", jet, 0.05).status, "ok");
-    const RunResult resumed = runInto(b, "3d/drop_jet.toml", jet, 0.1, true);
-    ASSERT_EQ(resumed.status, "ok");
-    EXPECT_EQ(physics(resumed.summary), physics(whole.summary));
-    expectSameParticles(readCheckpoint(b).sim.particles, readCheckpoint(a).sim.particles);
-    EXPECT_EQ(frameCount(b), frameCount(a));
-    std::filesystem::remove_all(a);
-    std::filesystem::remove_all(b);
+    expectResumedEqualsWhole("jet3", "3d/drop_jet.toml", jet, 0.05, 0.1);
 }
 
 // The floating block (6 x 6 x 3 cm, 500 kg/m^3) released from rest at d = 1 cm,

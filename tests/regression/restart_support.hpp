@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/checkpoint.hpp"
 #include "support.hpp"
 
 namespace emps::restart_test {
@@ -84,6 +85,24 @@ inline void expectSameParticles(const Particles& a, const Particles& b) {
     EXPECT_EQ(a.pressure, b.pressure);
     EXPECT_EQ(a.kind, b.kind);
     EXPECT_EQ(a.nextId, b.nextId);
+}
+
+// A run of the case stopped at `stop` and resumed to `end` against one that
+// went through: the same summary but for the wall clock, the same particles
+// to the last bit at the end, and as many frames.
+inline void expectResumedEqualsWhole(const std::string& name, const std::string& caseName,
+                                     const std::vector<std::string>& overrides, double stop, double end) {
+    const std::string a = tempDir(name + "_a"), b = tempDir(name + "_b");
+    const RunResult whole = runInto(a, caseName, overrides, end);
+    ASSERT_EQ(whole.status, "ok");
+    ASSERT_EQ(runInto(b, caseName, overrides, stop).status, "ok");
+    const RunResult resumed = runInto(b, caseName, overrides, end, true);
+    ASSERT_EQ(resumed.status, "ok");
+    EXPECT_EQ(physics(resumed.summary), physics(whole.summary));
+    expectSameParticles(readCheckpoint(b).sim.particles, readCheckpoint(a).sim.particles);
+    EXPECT_EQ(frameCount(b), frameCount(a));
+    std::filesystem::remove_all(a);
+    std::filesystem::remove_all(b);
 }
 
 }  // namespace emps::restart_test

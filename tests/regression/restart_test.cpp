@@ -22,19 +22,7 @@ const std::vector<std::string> kJet = {"particles.spacing=0.01", "time.dt=2e-4",
                                        "time.checkpoint_interval=0.2", "diagnostics.average_window=0.3"};
 }  // namespace
 
-TEST(Restart, StoppedAndResumedDropJetEqualsUninterrupted) {
-    const std::string a = tempDir("jet_a"), b = tempDir("jet_b");
-    const RunResult whole = runInto(a, "drop_jet.toml", kJet, 1.0);
-    ASSERT_EQ(whole.status, "ok");
-    ASSERT_EQ(runInto(b, "drop_jet.toml", kJet, 0.5).status, "ok");
-    const RunResult resumed = runInto(b, "drop_jet.toml", kJet, 1.0, true);
-    ASSERT_EQ(resumed.status, "ok");
-    EXPECT_EQ(physics(resumed.summary), physics(whole.summary));
-    expectSameParticles(readCheckpoint(b).sim.particles, readCheckpoint(a).sim.particles);
-    EXPECT_EQ(frameCount(b), frameCount(a));
-    std::filesystem::remove_all(a);
-    std::filesystem::remove_all(b);
-}
+TEST(Restart, StoppedAndResumedDropJetEqualsUninterrupted) { expectResumedEqualsWhole("jet", "drop_jet.toml", kJet, 0.5, 1.0); }
 
 // Frames and checkpoints written by the writer thread (the default) are the
 // ones the stepping thread writes: the same frames, index and checkpoint.
