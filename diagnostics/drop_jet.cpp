@@ -258,9 +258,10 @@ void DropJetDiagnostics::finish(nlohmann::json& j, std::vector<NamedArray>& arra
     for (int b = 0; b < faceBins_; ++b)
         faceProfile.push_back({(b + 0.5) * hs / faceBins_, faceSums_[static_cast<std::size_t>(b)] / n / width_ / (hs / faceBins_)});
     j["step_face_pressure"] = faceProfile;
-    // The run's own momentum balance of the water between two sections:
-    // face + others on the water = flux_down - flux_up, where the solids
-    // take -others (others_: the water's push on them downstream).
+    // The run's own momentum balance of the water between the two sections:
+    // the step face pushes it downstream with the face's load, the other
+    // solids hold it back with the load it puts on them, and the difference
+    // is what leaves through the downstream section beyond what enters.
     const double up = (fluxUpSum_[0] + fluxUpSum_[1]) / n, down = (fluxDownSum_[0] + fluxDownSum_[1]) / n;
     const double others = othersSum_ / n / width_;
     j["momentum_balance"] = {{"sections", {spec_.momentumX0, spec_.momentumX1}},

@@ -170,8 +170,9 @@ void Metrics::atOutput(const Solver& s) {
 }
 
 nlohmann::json Metrics::state() const {
-    nlohmann::json j = {{"series", series_}, {"probe_sum", probeSum_}, {"load_sum", loadSum_}, {"last_load", lastLoad_},
-                        {"level_sum", levelSum_}, {"end_wall_sum", endWallSum_}, {"samples", samples_}, {"end_time", endTime_}, {"time", time_}};
+    nlohmann::json j = {{"series", series_},        {"probe_sum", probeSum_},       {"load_sum", loadSum_},
+                        {"last_load", lastLoad_},    {"level_sum", levelSum_},       {"end_wall_sum", endWallSum_},
+                        {"samples", samples_},       {"end_time", endTime_},         {"time", time_}};
     if (jet_) j["drop_jet"] = jet_->state();
     if (!profileSum_.empty()) j["profile"] = {{"sum", profileSum_}, {"count", profileCount_}};
     return j;

@@ -95,9 +95,9 @@ def main():
         keep = ~np.isnan(u) & (X > -0.15) & (X < 0.85)
         q = ax.quiver(X[keep], Z[keep], u[keep], w[keep], np.hypot(u, w)[keep], cmap="viridis", scale=15, width=0.0015,
                       clim=(0, 1.3))
-        for key, mark in (("roller", "yo"), ("corner_eddy", "yo")):
+        for key in ("roller", "corner_eddy"):
             if s.get(f"{key}_x") is not None:
-                ax.plot(s[f"{key}_x"], s[f"{key}_z"], mark, mfc="none", ms=14, mew=2)
+                ax.plot(s[f"{key}_x"], s[f"{key}_z"], "yo", mfc="none", ms=14, mew=2)
         for x, z in PAPER_EDDIES:
             ax.plot(x, z, "r+", ms=12, mew=2)
         ax.set_xlim(-0.15, 0.85)
@@ -122,7 +122,7 @@ def main():
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print(args.out)
-    (_, ga, ca), (_, gb, cb) = data
+    (_, ga, ca), (_, gb, _) = data
     if ga["u"].shape == gb["u"].shape:  # the same grid: the fields' difference in one number
         xs, _ = centres(ga)
         inside = (xs > -0.15) & (xs < 0.85)

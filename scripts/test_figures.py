@@ -37,6 +37,13 @@ class Figures(unittest.TestCase):
                      "discharge.png"):
             self.assertGreater(os.path.getsize(os.path.join(self.dir, name)), 10000, name)
 
+    def test_comparison_of_a_run_with_itself_finds_no_difference(self):
+        out = os.path.join(self.dir, "comparison.png")
+        done = subprocess.run([sys.executable, os.path.join(HERE, "compare_drop_jet.py"), self.dir, self.dir, "--out", out],
+                              check=True, capture_output=True, text=True)
+        self.assertGreater(os.path.getsize(out), 10000)
+        self.assertIn("u, mean-flow grids: rms difference 0.000 m/s", done.stdout)
+
     def test_animation_has_a_picture_for_every_frame(self):
         out = os.path.join(self.dir, "film.gif")
         subprocess.run([sys.executable, os.path.join(HERE, "animate.py"), self.dir, "--out", out], check=True,
