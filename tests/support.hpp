@@ -5,6 +5,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -41,6 +42,16 @@ struct CoupledBlocks {
     explicit CoupledBlocks(const Scene& s)
         : blocks(s.rigid->blocks, solidBoxes(s), s.res.spacing, s.fluid.gravity, s.rigid->substeps, s.rigid->margin),
           solver(s.fluid, withBlocks(s.particles, blocks), s.domain) {}
+    // One coupled step in the simulation's order: the fluid step with the
+    // boundary forces summed, then the blocks moved under them. Returns the
+    // solver's fault, if any.
+    std::optional<Fault> step() {
+        solver.setBoundaryForces(true);
+        solver.step();
+        if (auto fault = solver.check()) return fault;
+        blocks.afterStep(solver.editParticles(), solver.boundaryForce(), solver.params().dt);
+        return std::nullopt;
+    }
 
 private:
     static std::vector<Box> solidBoxes(const Scene& s) {

@@ -27,11 +27,8 @@ TEST(Momentum3D, FluidPlusBlockMomentumEqualsMinusWallImpulse) {
     Eigen::Vector2d wallImpulse = Eigen::Vector2d::Zero();
     double largest = 0, worst = 0, blockLargest = 0, turnLargest = 0;
     for (int step = 0; step < 1500; ++step) {  // 0.3 s: fall, impact at 0.17 s, tumbling
-        solver.setBoundaryForces(true);
-        solver.step();
-        ASSERT_FALSE(solver.check());
+        ASSERT_FALSE(coupled.step());
         const auto& p = solver.particles();
-        blocks.afterStep(solver.editParticles(), solver.boundaryForce(), dt);
         Eigen::Vector2d fluid = Eigen::Vector2d::Zero();
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p.kind[i] == Kind::Fluid) fluid += m * p.vel[i].head<2>();

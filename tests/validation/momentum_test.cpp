@@ -27,11 +27,8 @@ TEST(Momentum, FluidPlusBlockMomentumEqualsMinusWallImpulse) {
     const double blockMass = rigid.blocks[0].density * rigid.blocks[0].size.prod();
     double wallImpulse = 0, largest = 0, worst = 0, blockLargest = 0;
     for (int step = 0; step < 2500; ++step) {  // 0.5 s: fall, impact, sloshing
-        solver.setBoundaryForces(true);
-        solver.step();
-        ASSERT_FALSE(solver.check());
+        ASSERT_FALSE(coupled.step());
         const auto& p = solver.particles();
-        blocks.afterStep(solver.editParticles(), solver.boundaryForce(), dt);
         double fluid = 0;
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p.kind[i] == Kind::Fluid) fluid += m * p.vel[i][0];
