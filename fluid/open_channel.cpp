@@ -55,7 +55,6 @@ long OpenChannel::spawnColumn(Particles& p, double x) const {
     return static_cast<long>(across) * layers_;
 }
 
-
 void OpenChannel::initialise(Particles& p) const {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -69,6 +68,15 @@ void OpenChannel::initialise(Particles& p) const {
     p.reserve(p.size() * 3 + 1024);
 }
 
+namespace {
+// A sum over the particles of the 3 d wide window at a section, each standing
+// for its volume, as an integral over the depth per unit width.
+double perWidthOfWindow(double sum, double d, double width) {
+    if (kDim == 3) return sum * d * d * d / (3 * d * width);
+    return sum * d * d / (3 * d);
+}
+}  // namespace
+
 // The open channel's passes run every step, so they are parallel (a serial
 // pass holds the other threads idle); their results are counts and flags,
 // the same at any thread count.
@@ -78,16 +86,14 @@ double depthAt(const Particles& p, double x, double d, double width) {
 #pragma omp parallel for schedule(static) reduction(+ : n)
     for (std::size_t i = 0; i < size; ++i)
         if (inWaterColumn(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) ++n;
-    if (kDim == 3) return n * d * d * d / (3 * d * width);  // per unit width
-    return n * d * d / (3 * d);
+    return perWidthOfWindow(static_cast<double>(n), d, width);
 }
 
 double dischargeAt(const Particles& p, double x, double d, double width) {
     double q = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (isWater(p.kind[i]) && std::abs(p.pos[i][0] - x) < 1.5 * d) q += p.vel[i][0];
-    if (kDim == 3) return q * d * d * d / (3 * d * width);  // per unit width
-    return q * d * d / (3 * d);
+    return perWidthOfWindow(q, d, width);
 }
 
 void OpenChannel::afterStep(Particles& p, double dt) {
