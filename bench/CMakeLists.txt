@@ -5,7 +5,7 @@ target_compile_definitions(emps_bench PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DI
 
 foreach(sfx IN LISTS EMPS_SUFFIXES)
   add_executable(emps_memory${sfx} memory.cpp)
-  target_link_libraries(emps_memory${sfx} PRIVATE emps_cases${sfx} fmt::fmt)
+  target_link_libraries(emps_memory${sfx} PRIVATE emps_sim${sfx} fmt::fmt)
   target_compile_definitions(emps_memory${sfx} PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
 
