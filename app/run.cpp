@@ -191,6 +191,7 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     const double endTime = opt.endTime.value_or(scene.endTime);
     std::optional<Checkpoint> resumed = readResume(scene, opt);
     Simulation sim(scene, endTime, resumed ? std::optional<SimState>(std::move(resumed->sim)) : std::nullopt);
+    scene.particles = {};
     const auto origin = provenance();
     std::unique_ptr<FrameWriter> writer = openFrames(scene, opt, resumed ? &resumed->run : nullptr, origin);
     if (resumed) spdlog::info("resumed from {} at t = {:.6g} s (step {})", checkpointPath(opt.outDir), sim.time(), sim.steps());

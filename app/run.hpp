@@ -28,6 +28,8 @@ struct RunResult {
     std::map<std::string, Series> series;
 };
 
+// Releases the scene's particles once the simulation holds its own: a copy
+// of the initial state for the whole run would be a sixth of a 3D run's memory.
 RunResult runScene(Scene& scene, const RunOptions& options);
 
 }  // namespace emps

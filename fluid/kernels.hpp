@@ -29,6 +29,12 @@ struct PairKernel {
         const double r = std::sqrt(r2), q = 1.0 / r, a = re * q, b = r * invRe;
         return {inside * (a + b - 2.0), inside * (a - b) * q * q};
     }
+    // The same operations as both(): the same bits.
+    double gradOverR2(double r2) const {
+        const double inside = r2 < re2 ? 1.0 : 0.0;
+        const double r = std::sqrt(r2), q = 1.0 / r, a = re * q, b = r * invRe;
+        return inside * (a - b) * q * q;
+    }
     double w(double r2) const {
         const double inside = r2 < re2 ? 1.0 : 0.0;
         const double r = std::sqrt(r2);

@@ -29,14 +29,14 @@ void Solver::continuityDensity() {
     const Vec* u = startVel_.data();
     const Kind* kind = p_.kind.data();
     double* dr = p_.densityChange.data();
-    const double* gf = gradFactor_.data();
+    const GradWeights gw = gradWeights();
     loadSums_.run(
         pl_, loadTotals_, TwoSums::Zero(),
         [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, TwoSums& ti, TwoSums& tj) {
             const bool wi = isWater(kind[i]), wj = isWater(kind[j]);
             if (!(wi || wj)) return;
             const Vec r = pos[j] - pos[i];
-            const double div = (u[j] - u[i]).dot(r) * gf[s];  // the same for j: both signs flip
+            const double div = (u[j] - u[i]).dot(r) * gw(i, j, s);  // the same for j: both signs flip
             ti[0] += div;
             tj[0] += div;
             if (!(wi && wj)) return;
@@ -86,11 +86,11 @@ void Solver::extrapolateWallPressure() {
 // particle is thrown out of the scene (docs/validation.md).
 void Solver::gradientNorms() {
     const Vec* pos = p_.pos.data();
-    const double* gf = gradFactor_.data();
+    const GradWeights gw = gradWeights();
     scalarSums_.run(
         pl_, gradNorm_, 0.0,
         [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, double& ni, double& nj) {
-            const double w = gf[s] * (pos[j] - pos[i]).squaredNorm();
+            const double w = gw(i, j, s) * (pos[j] - pos[i]).squaredNorm();
             ni += w;
             nj += w;
         },

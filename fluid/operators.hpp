@@ -16,13 +16,15 @@ namespace emps {
 // The operators' last argument, finish(i, value), runs once per particle with
 // its value, inside the operator's parallel region (pair_sums.hpp). The
 // arrays that a finish may write (positions, velocities) are not __restrict.
-// n_i = sum_j w(|r_j - r_i|). Also stores, for each pair s,
-// gradFactor[s] = w_grad(|r_ij|) / |r_ij|^2 (0 beyond r_e), which the pressure
-// gradient at the same positions reuses instead of a second square root.
+// n_i = sum_j w(|r_j - r_i|). With kStoredGradWeights, also stores for each
+// pair s gradFactor[s] = w_grad(|r_ij|) / |r_ij|^2 (0 beyond r_e), which the
+// pressure gradient at the same positions reuses instead of a second square
+// root (GradWeights).
 template <class G = NoFinish>
 void numberDensities(const PairList& pl, const Vec* __restrict pos, double re, std::vector<double>& n,
                      std::vector<double>& gradFactor, PairSums<double>& sums, G finish = {}) {
-    gradFactor.resize(pl.index.size());  // inside a region, already sized (Solver::prepareSums): no write
+    // Inside a region, already sized (Solver::prepareSums): no write.
+    if constexpr (kStoredGradWeights) gradFactor.resize(pl.index.size());
     double* __restrict gf = gradFactor.data();
     const std::uint32_t* idx = pl.index.data();
     const PairKernel k(re);
@@ -37,16 +39,16 @@ void numberDensities(const PairList& pl, const Vec* __restrict pos, double re, s
 }
 
 // <grad P>_i = dim / n0_grad sum_j (P_j + P_i) (r_j - r_i) / |r_j - r_i|^2 w_grad(|r_j - r_i|),
-// with gradFactor from numberDensities at the same positions, summed over the
-// pairs with at least one active particle (the others' totals are not used).
+// with the weights of numberDensities at the same positions (gw), summed over
+// the pairs with at least one active particle (the others' totals are not used).
 template <class G = NoFinish>
-void pressureGradients(const PairList& pl, const Vec* pos, const double* __restrict P,
-                       const double* __restrict gradFactor, const std::uint8_t* __restrict active,
-                       const Reference& ref, std::vector<Vec>& grad, PairSums<Vec>& sums, G finish = {}) {
+void pressureGradients(const PairList& pl, const Vec* pos, const double* __restrict P, const GradWeights gw,
+                       const std::uint8_t* __restrict active, const Reference& ref, std::vector<Vec>& grad,
+                       PairSums<Vec>& sums, G finish = {}) {
     const double c = kDim / ref.n0Grad;
     sums.run(pl, grad, Vec::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, Vec& gi, Vec& gj) {
         if (!(active[i] | active[j])) return;
-        const Vec t = (c * (P[j] + P[i]) * gradFactor[s]) * (pos[j] - pos[i]);
+        const Vec t = (c * (P[j] + P[i]) * gw(i, j, s)) * (pos[j] - pos[i]);
         gi += t;
         gj -= t;
     }, finish);
@@ -58,13 +60,13 @@ void pressureGradients(const PairList& pl, const Vec* pos, const double* __restr
 // reaction of its pairs.
 template <class G = NoFinish>
 void renormalizedPressureGradients(const PairList& pl, const Vec* pos, const double* __restrict P,
-                                   const double* __restrict gradFactor, const std::uint8_t* __restrict active,
+                                   const GradWeights gw, const std::uint8_t* __restrict active,
                                    const double* __restrict norm, std::vector<Vec>& grad, PairSums<Vec>& sums,
                                    G finish = {}) {
     sums.run(pl, grad, Vec::Zero(), [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, Vec& gi, Vec& gj) {
         if (!(active[i] | active[j])) return;
         const double n = active[i] & active[j] ? 0.5 * (norm[i] + norm[j]) : active[i] ? norm[i] : norm[j];
-        const Vec t = (kDim / n * (P[j] + P[i]) * gradFactor[s]) * (pos[j] - pos[i]);
+        const Vec t = (kDim / n * (P[j] + P[i]) * gw(i, j, s)) * (pos[j] - pos[i]);
         gi += t;
         gj -= t;
     }, finish);

@@ -50,12 +50,13 @@ public:
         team(pl, out, zero, pair, finish, weights);
     }
 
-    // The totals sized and the blocks' claims reset for one run() over pl.
-    void prepare(const PairList& pl, std::vector<T>& out) {
+    // The totals sized and the blocks' claims reset for one run() over pl by
+    // `threads` (inside a region, by one thread of it: its team's size).
+    void prepare(const PairList& pl, std::vector<T>& out, int threads = threadCount()) {
         out.resize(pl.rows());
         halo_.resize(pl.blocks());
         findDependencies(pl);
-        claims_.reset(pl.blocks(), threadCount());
+        claims_.reset(pl.blocks(), threads);
     }
 
 private:

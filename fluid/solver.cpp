@@ -254,6 +254,8 @@ void Solver::densityAndPressure() {
     if (prm_.loads.extrapolatedWalls) extrapolateWallPressure();
 }
 
+GradWeights Solver::gradWeights() const { return {gradFactor_.data(), p_.pos.data(), PairKernel(re_)}; }
+
 // Step 3: u^{n+1} = u* - dt/rho0 <grad P>_i,  r^{n+1} = r* + dt (u^{n+1} - u*).
 // Every gradient is taken at r* before any particle moves. With boundary
 // forces, each non-fluid particle j takes the reaction of its fluid pairs'
@@ -277,11 +279,11 @@ void Solver::pressureGradientAndCorrect() {
         if (d2 > m) m = d2;
     };
     if (prm_.loads.renormalized)
-        renormalizedPressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(),
-                                      gradNorm_.data(), pairSum_, gradSums_, correct);
+        renormalizedPressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradWeights(), fluid_.data(),
+                                      gradNorm_.data(), pairSum_, vecSums_, correct);
     else
-        pressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradFactor_.data(), fluid_.data(), ref_, pairSum_,
-                          gradSums_, correct);
+        pressureGradients(pl_, p_.pos.data(), p_.pressure.data(), gradWeights(), fluid_.data(), ref_, pairSum_,
+                          vecSums_, correct);
 }
 
 // What the sums and the finishes of one step share, set before their
@@ -293,8 +295,7 @@ void Solver::prepareSums() {
     endMax_.assign(static_cast<std::size_t>(threadCount()), MoveMax{});
     vecSums_.prepare(pl_, pairSum_);
     scalarSums_.prepare(pl_, density_);
-    gradSums_.prepare(pl_, pairSum_);
-    gradFactor_.resize(pl_.index.size());  // numberDensities' own resize is then no write
+    if constexpr (kStoredGradWeights) gradFactor_.resize(pl_.index.size());  // numberDensities' own resize is then no write
 }
 
 // Steps 1-3 in one parallel region while the pairs hold at r*: two barriers
@@ -324,6 +325,11 @@ void Solver::step() {
 #pragma omp barrier
             const bool due = pastHalfSkin(predictedMoves().sinceSearch);  // the same in every thread
             if (!due) {
+                // The viscous sum's claims and halos serve the gradient (one
+                // set of halos: in 3D they are as large as the totals), made
+                // ready while the density is summed.
+#pragma omp single nowait
+                vecSums_.prepare(pl_, pairSum_, teamSize());
                 densityAndPressure();
 #pragma omp barrier
                 pressureGradientAndCorrect();

@@ -8,6 +8,7 @@
 #include "fluid/kernels.hpp"
 #include "fluid/neighbours.hpp"
 #include "fluid/pair_sums.hpp"
+#include "fluid/pair_weights.hpp"
 #include "fluid/particles.hpp"
 #include "fluid/resolution.hpp"
 
@@ -144,6 +145,7 @@ private:
     Moves predictedMoves() const;
     void densityAndPressure();
     void pressureGradientAndCorrect();
+    GradWeights gradWeights() const;  // at r*, after densityAndPressure
     std::optional<Fault> wallPenetration() const;
     static constexpr long kWallCheckEvery = 10;
     void collide();  // fluid/stability.cpp
@@ -178,7 +180,7 @@ private:
     std::vector<std::uint8_t> fluid_;  // 1 for the particles that the scheme integrates
     std::vector<std::uint8_t> wet_, wetSpare_;  // per cell: moving fluid in it or around it
     std::vector<double> density_;
-    std::vector<double> gradFactor_;
+    std::vector<double> gradFactor_;  // by pair, with kStoredGradWeights (2D)
     std::vector<double> gradNorm_;  // N_i, with loads.renormalized
     struct alignas(64) MoveMax {  // one per thread, a cache line each
         double speed2 = 0.0, shift2 = 0.0;
@@ -197,7 +199,6 @@ private:
     std::vector<Vec> startVel_;  // u^n, for the continuity density
     PairSums<double> scalarSums_;
     PairSums<Vec> vecSums_;
-    PairSums<Vec> gradSums_;  // the gradient's, prepared with the viscous sum's before their shared region
     using ShiftSums = Eigen::Matrix<double, kDim + 2, 1>;
     std::vector<ShiftSums> shiftTotals_;
     PairSums<ShiftSums> shiftSums_;

@@ -77,7 +77,8 @@ TEST(Operators, GradientOfLinearPressureIsExact) {
     numberDensities(L.pl, L.pos.data(), re, n, factor, ns);
     std::vector<Vec> grad;
     PairSums<Vec> gs;
-    pressureGradients(L.pl, L.pos.data(), P.data(), factor.data(), L.all.data(), ref, grad, gs);
+    pressureGradients(L.pl, L.pos.data(), P.data(), GradWeights{factor.data(), L.pos.data(), PairKernel(re)}, L.all.data(),
+                      ref, grad, gs);
     const Vec g = grad[L.centre];
     EXPECT_NEAR((g - a).norm() / a.norm(), 0.0, 1e-9);
 }
@@ -105,9 +106,9 @@ TEST(Operators, RenormalizedGradientIsExactOnACompressedLattice) {
     numberDensities(L.pl, L.pos.data(), re, n, factor, ns);
     std::vector<Vec> paper, renormalized;
     PairSums<Vec> gs;
-    pressureGradients(L.pl, L.pos.data(), P.data(), factor.data(), L.all.data(), ref, paper, gs);
-    renormalizedPressureGradients(L.pl, L.pos.data(), P.data(), factor.data(), L.all.data(), norm.data(),
-                                  renormalized, gs);
+    const GradWeights gw{factor.data(), L.pos.data(), PairKernel(re)};
+    pressureGradients(L.pl, L.pos.data(), P.data(), gw, L.all.data(), ref, paper, gs);
+    renormalizedPressureGradients(L.pl, L.pos.data(), P.data(), gw, L.all.data(), norm.data(), renormalized, gs);
     const double ratio = norm[L.centre] / ref.n0Grad;
     EXPECT_GT(ratio, 1.05);
     EXPECT_NEAR((paper[L.centre] - ratio * a).norm() / a.norm(), 0.0, 1e-9);
