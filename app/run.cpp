@@ -123,18 +123,23 @@ private:
 };
 
 // probes.csv: one row per probe sample; value is the pressure (Pa), the
-// level (m) or u (m/s), w the vertical velocity (velocity probes only).
+// level (m), u (m/s) or Fx (N/m), w the vertical component (velocity and
+// block force only); in 3D v, the component across, as a last column (2D
+// readers find theirs where they were).
 void writeProbesCsv(const std::string& path, const Probes& probes) {
     const std::string tmp = path + ".tmp";
     {
         auto out = fmt::output_file(tmp);
-        out.print("probe,quantity,t,value,w\n");
+        out.print("probe,quantity,t,value,w{}\n", kDim == 3 ? ",v" : "");
+        auto component = [](const std::vector<double>& c, std::size_t i, const char* before = "") {
+            return c.empty() ? std::string(before) : fmt::format("{}{:.9g}", before, c[i]);
+        };
         for (std::size_t k = 0; k < probes.specs().size(); ++k) {
             const auto& s = probes.specs()[k];
             const auto& v = probes.series()[k];
             for (std::size_t i = 0; i < v.t.size(); ++i)
-                out.print("{},{},{:.9g},{:.9g},{}\n", s.name, probeQuantityName(s.quantity), v.t[i], v.value[i],
-                          v.w.empty() ? std::string() : fmt::format("{:.9g}", v.w[i]));
+                out.print("{},{},{:.9g},{:.9g},{}{}\n", s.name, probeQuantityName(s.quantity), v.t[i], v.value[i],
+                          component(v.w, i), kDim == 3 ? component(v.v, i, ",") : std::string());
         }
     }
     std::filesystem::rename(tmp, path);

@@ -61,6 +61,22 @@ Probes::Probes(const std::vector<ProbeSpec>& specs, const Resolution& res, const
     for (const auto& s : specs_) every_.push_back(std::max(1L, std::lround(s.interval / fluid.dt)));
 }
 
+namespace {
+void push(ProbeSeries& out, const Vec& x) {
+    out.value.push_back(x[0]);
+    out.w.push_back(x[kUp]);
+    if constexpr (kDim == 3) out.v.push_back(x[1]);
+}
+
+// A vector sample as summary.json gives it: [x, z] in 2D, [x, y, z] in 3D.
+nlohmann::json vectorAt(const ProbeSeries& s, std::size_t i) {
+    if constexpr (kDim == 3)
+        return {s.value[i], s.v[i], s.w[i]};
+    else
+        return {s.value[i], s.w[i]};
+}
+}  // namespace
+
 void Probes::sample(const Particles& p, const std::vector<Vec>& blockForce, double t, long step) {
     for (std::size_t k = 0; k < specs_.size(); ++k) {
         if (step % every_[k] != 0) continue;
@@ -70,16 +86,8 @@ void Probes::sample(const Particles& p, const std::vector<Vec>& blockForce, doub
         switch (s.quantity) {
             case ProbeSpec::Pressure: out.value.push_back(probePressure(p, s.position, res_.re, density_, gravity_)); break;
             case ProbeSpec::Level: out.value.push_back(probeLevel(p, s.position[0], res_.spacing, across_)); break;
-            case ProbeSpec::Velocity: {
-                const Vec u = probeVelocity(p, s.position, res_.re);
-                out.value.push_back(u[0]);
-                out.w.push_back(u[kUp]);
-                break;
-            }
-            case ProbeSpec::BlockForce:
-                out.value.push_back(blockForce.at(s.block)[0]);
-                out.w.push_back(blockForce.at(s.block)[kUp]);
-                break;
+            case ProbeSpec::Velocity: push(out, probeVelocity(p, s.position, res_.re)); break;
+            case ProbeSpec::BlockForce: push(out, blockForce.at(s.block)); break;
         }
     }
 }
@@ -92,11 +100,12 @@ nlohmann::json Probes::summary() const {
         nlohmann::json rows = nlohmann::json::array();
         for (std::size_t i = 0; i < v.t.size(); ++i)
             if (s.quantity == ProbeSpec::Velocity || s.quantity == ProbeSpec::BlockForce)
-                rows.push_back({v.t[i], {v.value[i], v.w[i]}});
+                rows.push_back({v.t[i], vectorAt(v, i)});
             else
                 rows.push_back({v.t[i], v.value[i]});
         list.push_back({{"name", s.name}, {"quantity", probeQuantityName(s.quantity)},
-                        {"position", {s.position[0], s.position[kUp]}}, {"series", rows}});
+                        {"position", std::vector<double>(s.position.data(), s.position.data() + kDim)},
+                        {"series", rows}});
         if (s.quantity == ProbeSpec::BlockForce) list.back()["block"] = s.block;
     }
     return list;
@@ -104,7 +113,10 @@ nlohmann::json Probes::summary() const {
 
 nlohmann::json Probes::state() const {
     nlohmann::json j = nlohmann::json::array();
-    for (const auto& s : series_) j.push_back({{"t", s.t}, {"value", s.value}, {"w", s.w}});
+    for (const auto& s : series_) {
+        j.push_back({{"t", s.t}, {"value", s.value}, {"w", s.w}});
+        if constexpr (kDim == 3) j.back()["v"] = s.v;
+    }
     return j;
 }
 
@@ -114,6 +126,7 @@ void Probes::restore(const nlohmann::json& j) {
         j[k].at("t").get_to(series_[k].t);
         j[k].at("value").get_to(series_[k].value);
         j[k].at("w").get_to(series_[k].w);
+        if constexpr (kDim == 3) j[k].at("v").get_to(series_[k].v);
     }
 }
 

@@ -13,6 +13,7 @@ struct ProbeSeries {
     std::vector<double> t;
     std::vector<double> value;  // pressure (Pa) or level (m); u for velocity, Fx (N/m) for a block's force
     std::vector<double> w;      // velocity and block force only: the vertical component
+    std::vector<double> v;      // the same in 3D: the component across (y)
 };
 
 class Probes {
@@ -25,7 +26,8 @@ public:
     const std::vector<ProbeSpec>& specs() const { return specs_; }
     const std::vector<ProbeSeries>& series() const { return series_; }
     // summary.json's "probes": [{name, quantity, position, series: [[t, value], ...]}]
-    // (velocity: [t, [u, w]]; block force: [t, [Fx, Fz]], plus "block").
+    // (velocity: [t, [u, w]]; block force: [t, [Fx, Fz]], plus "block"; in
+    // 3D the position is [x, y, z] and the vectors [u, v, w] and [Fx, Fy, Fz]).
     nlohmann::json summary() const;
     nlohmann::json state() const;
     void restore(const nlohmann::json& j);

@@ -13,9 +13,9 @@ if(TARGET emps_fluid3d)
   gtest_discover_tests(fluid_unit_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
 endif()
 
-# The scene builders and the still tank in 3D, on the 3D libraries, named 3d:...
-add_executable(unit_tests_3d unit/scene_3d_test.cpp unit/coupling_3d_test.cpp)
-target_link_libraries(unit_tests_3d PRIVATE emps_cases3d GTest::gtest_main)
+# The scene builders, the coupling and the probes in 3D, on the 3D libraries, named 3d:...
+add_executable(unit_tests_3d unit/scene_3d_test.cpp unit/coupling_3d_test.cpp unit/probes_3d_test.cpp)
+target_link_libraries(unit_tests_3d PRIVATE emps_cases3d emps_diagnostics3d GTest::gtest_main)
 target_compile_definitions(unit_tests_3d PRIVATE EMPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
 
