@@ -64,7 +64,8 @@ TEST(Weights, PairWeightsAgreeWithFormulas) {
 }
 
 // The packed weights of a run of pairs carry the bits of PairKernel::both,
-// pair by pair: runs of even and odd length, partners inside and beyond r_e.
+// pair by pair, in 2D and 3D: runs of even and odd length, partners inside
+// and beyond r_e.
 TEST(Weights, PackedRunEqualsOnePairAtATime) {
     const double re = 0.0105;
     const PairKernel k(re);
@@ -82,7 +83,9 @@ TEST(Weights, PackedRunEqualsOnePairAtATime) {
             for (std::uint32_t s = s0; s < s1; ++s) {
                 const PairWeights pw = k.both((pos[idx[s]] - pos[0]).squaredNorm());
                 EXPECT_EQ(std::memcmp(&w[s - s0], &pw.w, sizeof(double)), 0) << "w, pair " << s;
-                EXPECT_EQ(std::memcmp(&g[s], &pw.gradOverR2, sizeof(double)), 0) << "grad, pair " << s;
+                // Stored by the density pass in 2D, computed again where used in 3D: the same bits either way.
+                const double grad = kStoredGradWeights ? g[s] : GradWeights{nullptr, pos.data(), k}(0, idx[s], s);
+                EXPECT_EQ(std::memcmp(&grad, &pw.gradOverR2, sizeof(double)), 0) << "grad, pair " << s;
             }
         }
     }
