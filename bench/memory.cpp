@@ -1,9 +1,10 @@
 // Peak memory per particle (issue 5): a still tank of N particles is built
 // and stepped as a user's run holds it (a Simulation of the scene, whose own
-// particles are then released, as runScene does); the peak resident set size divided by N is what a particle costs
-// (state, neighbour rows, per-pair weights, scratch). Each count runs in a
-// process of its own: in one process a count's peak would reuse the memory
-// a larger earlier count freed, and read low.
+// particles are then released, as runScene does); the peak resident set
+// size divided by N is what a particle costs (state, neighbour rows,
+// per-pair weights, scratch). Each count runs in a process of its own: in
+// one process a count's peak would reuse the memory a larger earlier count
+// freed, and read low.
 //   ./build/bench/emps_memory [N ...]     (default 1e6 and 1e7; emps_memory3d: the 3D tank)
 #include <cmath>
 #include <cstdio>
