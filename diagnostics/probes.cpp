@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "fluid/open_channel.hpp"
 
@@ -126,7 +127,12 @@ void Probes::restore(const nlohmann::json& j) {
         j[k].at("t").get_to(series_[k].t);
         j[k].at("value").get_to(series_[k].value);
         j[k].at("w").get_to(series_[k].w);
-        if constexpr (kDim == 3) j[k].at("v").get_to(series_[k].v);
+        if constexpr (kDim == 3) {
+            if (!j[k].contains("v"))
+                throw std::invalid_argument("the saved probes have no component across (v): the checkpoint is of a build "
+                                            "before 3D probes kept it; run again without --resume");
+            j[k].at("v").get_to(series_[k].v);
+        }
     }
 }
 

@@ -60,6 +60,9 @@ TEST(Probes3D, SummaryGivesThePositionAndTheVelocityInThreeComponents) {
     Probes copy({gauge}, Resolution::of(kD, 2.1), f, kWidth);
     copy.restore(probes.state());
     EXPECT_EQ(copy.summary(), s);
+    nlohmann::json older = probes.state();
+    older[0].erase("v");
+    EXPECT_THROW(copy.restore(older), std::invalid_argument);
 }
 
 TEST(Probes3D, APositionWithoutItsYIsRefusedByItsKey) {
