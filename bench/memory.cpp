@@ -39,9 +39,10 @@ void measure(double want) {
     for (int k = 0; k < 2; ++k) sim.step();
     const auto& p = sim.particles();
     const std::size_t n = p.size();
-    const double state = static_cast<double>(p.pos.capacity() * sizeof(emps::Vec) * 2 +
-                                             p.pressure.capacity() * sizeof(double) * 3 + p.kind.capacity() +
-                                             p.id.capacity() * sizeof(std::int64_t) + p.body.capacity() * sizeof(std::int32_t));
+    double state = 0;
+    emps::forEachField(p, [&](emps::FieldInfo, const auto& field) {
+        state += static_cast<double>(field.capacity() * sizeof(field[0]));
+    });
     const double peak = peakBytes() - before;
     std::printf("%12zu %12zu %14.0f %14.0f %16.2f\n", n, p.count(emps::Kind::Fluid), state / n, peak / n, peak / (1 << 30));
     std::fflush(stdout);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "coupling/block_state.hpp"
 #include "fluid/open_channel.hpp"
 
 namespace emps {
@@ -105,8 +106,7 @@ nlohmann::json Probes::summary() const {
             else
                 rows.push_back({v.t[i], v.value[i]});
         list.push_back({{"name", s.name}, {"quantity", probeQuantityName(s.quantity)},
-                        {"position", std::vector<double>(s.position.data(), s.position.data() + kDim)},
-                        {"series", rows}});
+                        {"position", components(s.position)}, {"series", rows}});
         if (s.quantity == ProbeSpec::BlockForce) list.back()["block"] = s.block;
     }
     return list;
