@@ -86,6 +86,11 @@ void readCommon(const CaseReader& in, Scene& s) {
     if (gradient != "paper" && gradient != "renormalized")
         in.fail("numerics.gradient", fmt::format("must be \"paper\" or \"renormalized\" (got \"{}\")", gradient));
     l.renormalized = gradient == "renormalized";
+    const std::string weight = in.text("numerics.gradient_weight", "paper");
+    if (weight != "paper" && weight != "wendland")
+        in.fail("numerics.gradient_weight",
+                fmt::format("must be \"paper\" (eq. 5) or \"wendland\" (got \"{}\")", weight));
+    l.gradientWeight = weight == "wendland" ? GradientWeight::wendland : GradientWeight::paper;
     auto& a = f.aids;
     a.collision = in.flag("stability.collision", a.collision);
     a.collisionDistance = in.positive("stability.collision_distance", a.collisionDistance);
@@ -422,7 +427,7 @@ const char* probeQuantityName(ProbeSpec::Quantity q) {
 
 std::string describe(const Scene& s) {
     const auto& f = s.fluid;
-    const Reference ref = referenceValues(f.spacing, s.res.re);
+    const Reference ref = referenceValues(f.spacing, s.res.re, f.loads.gradientWeight);
     std::ostringstream o;
     std::ostringstream toml;
     toml << s.resolved;

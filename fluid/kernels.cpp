@@ -4,7 +4,7 @@
 
 namespace emps {
 
-Reference referenceValues(double spacing, double re) {
+Reference referenceValues(double spacing, double re, GradientWeight g) {
     // Walk every lattice offset in [-K, K]^kDim; K covers the support.
     const int k = static_cast<int>(std::ceil(re / spacing)) + 1;
     double sumW = 0.0, sumWGrad = 0.0, sumR2W = 0.0;
@@ -13,7 +13,7 @@ Reference referenceValues(double spacing, double re) {
         const double r = (idx.cast<double>() * spacing).norm();
         const double w = weight(r, re);
         sumW += w;
-        sumWGrad += weightGrad(r, re);
+        sumWGrad += weightGrad(r, re, g);
         sumR2W += r * r * w;
     });
     return {sumW, sumWGrad, sumR2W / sumW};

@@ -5,8 +5,16 @@
 
 namespace emps {
 
-// Gradient weight, paper eq. (5): w_grad(r) = r_e/r - r/r_e for r < r_e, else 0.
-inline double weightGrad(double r, double re) { return r < re ? re / r - r / re : 0.0; }
+// The gradient's weight: the paper's eq. (5), w_grad(r) = r_e/r - r/r_e, or
+// Wendland's C2 kernel of support r_e written as an MPS weight,
+// w_grad(r) = r^2 (1 - r/r_e)^3 (w_grad/r^2 is then -W'(r)/r up to a factor,
+// which n0_grad divides out; docs/scheme.md). Zero from r_e on.
+enum class GradientWeight { paper, wendland };
+inline double weightGrad(double r, double re, GradientWeight g = GradientWeight::paper) {
+    if (r >= re) return 0.0;
+    const double u = 1.0 - r / re;
+    return g == GradientWeight::wendland ? r * r * u * u * u : re / r - r / re;
+}
 
 // Density / Laplacian weight, paper eq. (6): w(r) = r_e/r + r/r_e - 2 for r < r_e, else 0.
 inline double weight(double r, double re) { return r < re ? re / r + r / re - 2.0 : 0.0; }
@@ -23,16 +31,26 @@ struct PairWeights {
 // reference, every store into a double array might change r_e for the compiler).
 struct PairKernel {
     double re, invRe, re2;
-    explicit PairKernel(double radius) : re(radius), invRe(1.0 / radius), re2(radius * radius) {}
+    bool wendland;  // GradientWeight::wendland: a run-long choice, well predicted
+    explicit PairKernel(double radius, GradientWeight g = GradientWeight::paper)
+        : re(radius), invRe(1.0 / radius), re2(radius * radius), wendland(g == GradientWeight::wendland) {}
     PairWeights both(double r2) const {
         const double inside = r2 < re2 ? 1.0 : 0.0;  // a select, not a jump
         const double r = std::sqrt(r2), q = 1.0 / r, a = re * q, b = r * invRe;
+        if (wendland) {
+            const double u = 1.0 - b;
+            return {inside * (a + b - 2.0), inside * (u * u * u)};
+        }
         return {inside * (a + b - 2.0), inside * (a - b) * q * q};
     }
     // The same operations as both(): the same bits.
     double gradOverR2(double r2) const {
         const double inside = r2 < re2 ? 1.0 : 0.0;
         const double r = std::sqrt(r2), q = 1.0 / r, a = re * q, b = r * invRe;
+        if (wendland) {
+            const double u = 1.0 - b;
+            return inside * (u * u * u);
+        }
         return inside * (a - b) * q * q;
     }
     double w(double r2) const {
@@ -57,6 +75,6 @@ struct Reference {
     double n0Grad = 0.0;
     double lambda0 = 0.0;
 };
-Reference referenceValues(double spacing, double re);
+Reference referenceValues(double spacing, double re, GradientWeight g = GradientWeight::paper);
 
 }  // namespace emps

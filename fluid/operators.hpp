@@ -21,13 +21,12 @@ namespace emps {
 // pressure gradient at the same positions reuses instead of a second square
 // root (GradWeights).
 template <class G = NoFinish>
-void numberDensities(const PairList& pl, const Vec* __restrict pos, double re, std::vector<double>& n,
+void numberDensities(const PairList& pl, const Vec* __restrict pos, const PairKernel k, std::vector<double>& n,
                      std::vector<double>& gradFactor, PairSums<double>& sums, G finish = {}) {
     // Inside a region, already sized (Solver::prepareSums): no write.
     if constexpr (kStoredGradWeights) gradFactor.resize(pl.index.size());
     double* __restrict gf = gradFactor.data();
     const std::uint32_t* idx = pl.index.data();
-    const PairKernel k(re);
     sums.run(
         pl, n, 0.0,
         [](std::uint32_t, std::uint32_t, std::uint32_t, double w, double& ni, double& nj) {

@@ -70,8 +70,14 @@ inline void bothWeights(const Vec* pos, const std::uint32_t* idx, std::uint32_t 
             const __m128d inside = _mm_and_pd(_mm_cmplt_pd(r2, re2), one);
             const __m128d r = _mm_sqrt_pd(r2), q = _mm_div_pd(one, r), a = _mm_mul_pd(re, q), b = _mm_mul_pd(r, invRe);
             _mm_storeu_pd(w + (s - s0), _mm_mul_pd(inside, _mm_sub_pd(_mm_add_pd(a, b), two)));
-            if constexpr (kStoredGradWeights)
-                _mm_storeu_pd(gradOverR2 + s, _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(inside, _mm_sub_pd(a, b)), q), q));
+            if constexpr (kStoredGradWeights) {
+                if (k.wendland) {
+                    const __m128d u = _mm_sub_pd(one, b);
+                    _mm_storeu_pd(gradOverR2 + s, _mm_mul_pd(inside, _mm_mul_pd(_mm_mul_pd(u, u), u)));
+                } else {
+                    _mm_storeu_pd(gradOverR2 + s, _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(inside, _mm_sub_pd(a, b)), q), q));
+                }
+            }
         }
     }
 #endif

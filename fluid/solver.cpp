@@ -17,7 +17,7 @@ Solver::Solver(const FluidParams& params, Particles particles, const Box& domain
     if (!(prm_.spacing > 0.0) || !(prm_.dt > 0.0)) throw std::invalid_argument("spacing and dt must be > 0");
     res_ = Resolution::of(prm_.spacing, prm_.influenceRatio);
     re_ = res_.re;
-    ref_ = referenceValues(prm_.spacing, re_);
+    ref_ = referenceValues(prm_.spacing, re_, prm_.loads.gradientWeight);
     grid_.cell = re_ * (1.0 + prm_.skin);
     grid_.origin = domain_.lo - Vec::Constant(grid_.cell);
     for (int a = 0; a < kDim; ++a)
@@ -244,7 +244,7 @@ Solver::Moves Solver::predictedMoves() const {
 // from the water next to them.
 void Solver::densityAndPressure() {
     const bool continuity = prm_.loads.continuity;
-    numberDensities(pl_, p_.pos.data(), re_, density_, gradFactor_, scalarSums_, [&](std::uint32_t i, double ni) {
+    numberDensities(pl_, p_.pos.data(), kernel(), density_, gradFactor_, scalarSums_, [&](std::uint32_t i, double ni) {
         if (!needs_[i]) return;
         p_.numberDensity[i] = ni;
         if (!(continuity && isWater(p_.kind[i]))) p_.pressure[i] = eosPressure(ni, ref_.n0, prm_.soundSpeed, prm_.density);
@@ -254,7 +254,8 @@ void Solver::densityAndPressure() {
     if (prm_.loads.extrapolatedWalls) extrapolateWallPressure();
 }
 
-GradWeights Solver::gradWeights() const { return {gradFactor_.data(), p_.pos.data(), PairKernel(re_)}; }
+PairKernel Solver::kernel() const { return PairKernel(re_, prm_.loads.gradientWeight); }
+GradWeights Solver::gradWeights() const { return {gradFactor_.data(), p_.pos.data(), kernel()}; }
 
 // Step 3: u^{n+1} = u* - dt/rho0 <grad P>_i,  r^{n+1} = r* + dt (u^{n+1} - u*).
 // Every gradient is taken at r* before any particle moves. With boundary

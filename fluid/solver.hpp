@@ -50,6 +50,12 @@ struct LoadOptions {
     // 2D / (N_i + N_j), a water-solid pair the water's), so that a
     // compressed lattice does not make the gradient too large.
     bool renormalized = false;
+    // The gradient's (and the divergence's) weight, GradientWeight::wendland
+    // instead of the paper's singular one: with it, a block moving through
+    // water under pressure is not resisted in proportion to the pressure
+    // (docs/validation.md, "A towed block").
+    GradientWeight gradientWeight = GradientWeight::paper;
+    // The options that add passes (the weight only changes a formula).
     bool any() const { return continuity || extrapolatedWalls || renormalized; }
 };
 
@@ -145,6 +151,7 @@ private:
     Moves predictedMoves() const;
     void densityAndPressure();
     void pressureGradientAndCorrect();
+    PairKernel kernel() const;
     GradWeights gradWeights() const;  // at r*, after densityAndPressure
     std::optional<Fault> wallPenetration() const;
     static constexpr long kWallCheckEvery = 10;

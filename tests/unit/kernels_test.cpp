@@ -54,12 +54,27 @@ TEST(Eos, ClampsBelowReference) {
 
 TEST(Weights, PairWeightsAgreeWithFormulas) {
     const double re = 0.0105;
-    const PairKernel k(re);
-    for (double r : {0.001, 0.005, 0.0071, 0.01, 0.0104999, 0.0105, 0.02}) {
-        const PairWeights pw = k.both(r * r);
-        EXPECT_NEAR(pw.w, weight(r, re), 1e-12 * (1 + weight(r, re)));
-        EXPECT_NEAR(k.w(r * r), weight(r, re), 1e-12 * (1 + weight(r, re)));
-        EXPECT_NEAR(pw.gradOverR2, weightGrad(r, re) / (r * r), 1e-9 * (1 + weightGrad(r, re) / (r * r)));
+    for (const GradientWeight g : {GradientWeight::paper, GradientWeight::wendland}) {
+        const PairKernel k(re, g);
+        for (double r : {0.001, 0.005, 0.0071, 0.01, 0.0104999, 0.0105, 0.02}) {
+            const PairWeights pw = k.both(r * r);
+            const double grad = weightGrad(r, re, g) / (r * r);
+            EXPECT_NEAR(pw.w, weight(r, re), 1e-12 * (1 + weight(r, re)));
+            EXPECT_NEAR(k.w(r * r), weight(r, re), 1e-12 * (1 + weight(r, re)));
+            EXPECT_NEAR(pw.gradOverR2, grad, 1e-9 * (1 + grad)) << "r " << r;
+            EXPECT_EQ(k.gradOverR2(r * r), pw.gradOverR2) << "r " << r;
+        }
+    }
+}
+
+// Wendland's C2 kernel of support r_e, W(q) = (1 - q)^4 (1 + 4q): its
+// -W'(r)/r is 20/r_e^2 (1 - q)^3, the MPS weight w_grad/r^2 up to that factor.
+TEST(Weights, WendlandWeightIsTheKernelsGradient) {
+    const double re = 0.0105;
+    const auto W = [re](double r) { const double q = r / re; return std::pow(1 - q, 4) * (1 + 4 * q); };
+    for (double r : {0.0005, 0.003, 0.0071, 0.01}) {
+        const double h = 1e-7, dW = (W(r + h) - W(r - h)) / (2 * h);
+        EXPECT_NEAR(-dW / r * re * re / 20.0, weightGrad(r, re, GradientWeight::wendland) / (r * r), 1e-6) << "r " << r;
     }
 }
 
@@ -68,24 +83,26 @@ TEST(Weights, PairWeightsAgreeWithFormulas) {
 // and beyond r_e.
 TEST(Weights, PackedRunEqualsOnePairAtATime) {
     const double re = 0.0105;
-    const PairKernel k(re);
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(-1.3 * re, 1.3 * re);
-    std::vector<Vec> pos(40);
-    for (auto& p : pos)
-        for (int a = 0; a < kDim; ++a) p[a] = 0.5 + u(rng);
-    std::vector<std::uint32_t> idx;
-    for (std::uint32_t j = 1; j < pos.size(); ++j) idx.push_back(j);
-    for (std::uint32_t s0 : {0u, 3u}) {
-        for (std::uint32_t s1 : {s0 + 1, s0 + 6, s0 + 7, static_cast<std::uint32_t>(idx.size())}) {
-            std::vector<double> w(idx.size()), g(idx.size());
-            bothWeights(pos.data(), idx.data(), 0, s0, s1, k, w.data(), g.data());
-            for (std::uint32_t s = s0; s < s1; ++s) {
-                const PairWeights pw = k.both((pos[idx[s]] - pos[0]).squaredNorm());
-                EXPECT_EQ(std::memcmp(&w[s - s0], &pw.w, sizeof(double)), 0) << "w, pair " << s;
-                // Stored by the density pass in 2D, computed again where used in 3D: the same bits either way.
-                const double grad = kStoredGradWeights ? g[s] : GradWeights{nullptr, pos.data(), k}(0, idx[s], s);
-                EXPECT_EQ(std::memcmp(&grad, &pw.gradOverR2, sizeof(double)), 0) << "grad, pair " << s;
+    for (const GradientWeight weight : {GradientWeight::paper, GradientWeight::wendland}) {
+        const PairKernel k(re, weight);
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> u(-1.3 * re, 1.3 * re);
+        std::vector<Vec> pos(40);
+        for (auto& p : pos)
+            for (int a = 0; a < kDim; ++a) p[a] = 0.5 + u(rng);
+        std::vector<std::uint32_t> idx;
+        for (std::uint32_t j = 1; j < pos.size(); ++j) idx.push_back(j);
+        for (std::uint32_t s0 : {0u, 3u}) {
+            for (std::uint32_t s1 : {s0 + 1, s0 + 6, s0 + 7, static_cast<std::uint32_t>(idx.size())}) {
+                std::vector<double> w(idx.size()), g(idx.size());
+                bothWeights(pos.data(), idx.data(), 0, s0, s1, k, w.data(), g.data());
+                for (std::uint32_t s = s0; s < s1; ++s) {
+                    const PairWeights pw = k.both((pos[idx[s]] - pos[0]).squaredNorm());
+                    EXPECT_EQ(std::memcmp(&w[s - s0], &pw.w, sizeof(double)), 0) << "w, pair " << s;
+                    // Stored by the density pass in 2D, computed again where used in 3D: the same bits either way.
+                    const double grad = kStoredGradWeights ? g[s] : GradWeights{nullptr, pos.data(), k}(0, idx[s], s);
+                    EXPECT_EQ(std::memcmp(&grad, &pw.gradOverR2, sizeof(double)), 0) << "grad, pair " << s;
+                }
             }
         }
     }

@@ -62,57 +62,66 @@ auto moveBy(Vec* pos, double step) {
 
 // On a full lattice the sums are exact for these fields (the lattice is
 // symmetric under reflection and 90-degree rotation, in 2D and 3D, so sum_j r_ij r_ij^T w_grad/|r|^2
-// = n0_grad/dim I): only round-off remains, hence the 1e-9 relative tolerance.
+// = n0_grad/dim I, whatever the weight): only round-off remains, hence the
+// 1e-9 relative tolerance. Both gradient weights.
 TEST(Operators, GradientOfLinearPressureIsExact) {
     const double d = 0.01, re = 2.1 * d;
     Lattice L = makeLattice(d, re, 4);
-    const Reference ref = referenceValues(d, re);
-    Vec a = Vec::Zero();
-    a[0] = 1234.0;
-    a[kUp] = -9810.0;
-    std::vector<double> P(L.pos.size());
-    for (std::size_t i = 0; i < P.size(); ++i) P[i] = 5000.0 + a.dot(L.pos[i]);
-    std::vector<double> n, factor;
-    PairSums<double> ns;
-    numberDensities(L.pl, L.pos.data(), re, n, factor, ns);
-    std::vector<Vec> grad;
-    PairSums<Vec> gs;
-    pressureGradients(L.pl, L.pos.data(), P.data(), GradWeights{factor.data(), L.pos.data(), PairKernel(re)}, L.all.data(),
-                      ref, grad, gs);
-    const Vec g = grad[L.centre];
-    EXPECT_NEAR((g - a).norm() / a.norm(), 0.0, 1e-9);
+    for (const GradientWeight weight : {GradientWeight::paper, GradientWeight::wendland}) {
+        const Reference ref = referenceValues(d, re, weight);
+        const PairKernel k(re, weight);
+        Vec a = Vec::Zero();
+        a[0] = 1234.0;
+        a[kUp] = -9810.0;
+        std::vector<double> P(L.pos.size());
+        for (std::size_t i = 0; i < P.size(); ++i) P[i] = 5000.0 + a.dot(L.pos[i]);
+        std::vector<double> n, factor;
+        PairSums<double> ns;
+        numberDensities(L.pl, L.pos.data(), k, n, factor, ns);
+        std::vector<Vec> grad;
+        PairSums<Vec> gs;
+        pressureGradients(L.pl, L.pos.data(), P.data(), GradWeights{factor.data(), L.pos.data(), k}, L.all.data(), ref,
+                          grad, gs);
+        const Vec g = grad[L.centre];
+        EXPECT_NEAR((g - a).norm() / a.norm(), 0.0, 1e-9) << (weight == GradientWeight::wendland ? "wendland" : "paper");
+    }
 }
 
 // A lattice compressed to 0.98 d, with the reference values of d: the
 // paper's fixed factor D / n0_grad makes the gradient of a linear field too
 // large by the ratio of the compressed lattice's sum of w_grad to n0_grad
-// (7% here), the renormalized factor D / N_i gives it exactly (each N_i
-// summed here from the weight formula; only round-off remains).
+// (5.4% here, 6.1% in 3D), the renormalized factor D / N_i gives it exactly (each N_i
+// summed here from the weight formula; only round-off remains). Both
+// gradient weights (Wendland's: 4% in 2D, 6.5% in 3D).
 TEST(Operators, RenormalizedGradientIsExactOnACompressedLattice) {
     const double d = 0.01, re = 2.1 * d;
     Lattice L = makeLattice(0.98 * d, re, 4);
-    const Reference ref = referenceValues(d, re);
-    Vec a = Vec::Zero();
-    a[0] = 1234.0;
-    a[kUp] = -9810.0;
-    std::vector<double> P(L.pos.size()), norm(L.pos.size(), 0.0);
-    for (std::size_t i = 0; i < P.size(); ++i) {
-        P[i] = 5000.0 + a.dot(L.pos[i]);
-        for (const Vec& q : L.pos)
-            if (q != L.pos[i]) norm[i] += weightGrad((q - L.pos[i]).norm(), re);
+    for (const GradientWeight weight : {GradientWeight::paper, GradientWeight::wendland}) {
+        SCOPED_TRACE(weight == GradientWeight::wendland ? "wendland" : "paper");
+        const Reference ref = referenceValues(d, re, weight);
+        const PairKernel k(re, weight);
+        Vec a = Vec::Zero();
+        a[0] = 1234.0;
+        a[kUp] = -9810.0;
+        std::vector<double> P(L.pos.size()), norm(L.pos.size(), 0.0);
+        for (std::size_t i = 0; i < P.size(); ++i) {
+            P[i] = 5000.0 + a.dot(L.pos[i]);
+            for (const Vec& q : L.pos)
+                if (q != L.pos[i]) norm[i] += weightGrad((q - L.pos[i]).norm(), re, weight);
+        }
+        std::vector<double> n, factor;
+        PairSums<double> ns;
+        numberDensities(L.pl, L.pos.data(), k, n, factor, ns);
+        std::vector<Vec> paper, renormalized;
+        PairSums<Vec> gs;
+        const GradWeights gw{factor.data(), L.pos.data(), k};
+        pressureGradients(L.pl, L.pos.data(), P.data(), gw, L.all.data(), ref, paper, gs);
+        renormalizedPressureGradients(L.pl, L.pos.data(), P.data(), gw, L.all.data(), norm.data(), renormalized, gs);
+        const double ratio = norm[L.centre] / ref.n0Grad;
+        EXPECT_GT(ratio, 1.03);
+        EXPECT_NEAR((paper[L.centre] - ratio * a).norm() / a.norm(), 0.0, 1e-9);
+        EXPECT_NEAR((renormalized[L.centre] - a).norm() / a.norm(), 0.0, 1e-9);
     }
-    std::vector<double> n, factor;
-    PairSums<double> ns;
-    numberDensities(L.pl, L.pos.data(), re, n, factor, ns);
-    std::vector<Vec> paper, renormalized;
-    PairSums<Vec> gs;
-    const GradWeights gw{factor.data(), L.pos.data(), PairKernel(re)};
-    pressureGradients(L.pl, L.pos.data(), P.data(), gw, L.all.data(), ref, paper, gs);
-    renormalizedPressureGradients(L.pl, L.pos.data(), P.data(), gw, L.all.data(), norm.data(), renormalized, gs);
-    const double ratio = norm[L.centre] / ref.n0Grad;
-    EXPECT_GT(ratio, 1.05);
-    EXPECT_NEAR((paper[L.centre] - ratio * a).norm() / a.norm(), 0.0, 1e-9);
-    EXPECT_NEAR((renormalized[L.centre] - a).norm() / a.norm(), 0.0, 1e-9);
 }
 
 TEST(Operators, LaplacianOfQuadraticVelocityIsExact) {
@@ -141,7 +150,7 @@ TEST(Operators, NumberDensityOfFullLatticeIsReference) {
     const Reference ref = referenceValues(d, re);
     std::vector<double> n, factor;
     PairSums<double> sums;
-    numberDensities(L.pl, L.pos.data(), re, n, factor, sums);
+    numberDensities(L.pl, L.pos.data(), PairKernel(re), n, factor, sums);
     EXPECT_NEAR(n[L.centre], ref.n0, 1e-12 * ref.n0);
 }
 
