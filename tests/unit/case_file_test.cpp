@@ -144,10 +144,13 @@ TEST(CaseFile, LoadOptionsAreCheckedByKey) {
     EXPECT_NE(errorOf(kTank, {"numerics.wall_pressure=\"fixed\""}).find("numerics.wall_pressure"), std::string::npos);
     EXPECT_EQ(errorOf(kTank, {"numerics.gradient=\"renormalized\""}), "");
     EXPECT_NE(errorOf(kTank, {"numerics.gradient=\"corrected\""}).find("numerics.gradient"), std::string::npos);
+    EXPECT_EQ(errorOf(kTank, {"numerics.gradient_weight=\"wendland\""}), "");
+    EXPECT_NE(errorOf(kTank, {"numerics.gradient_weight=\"cubic\""}).find("numerics.gradient_weight"), std::string::npos);
     EXPECT_NE(errorOf(kTank, {"numerics.density=\"continuity\"", "numerics.density_diffusion=5"}).find("diffusion limit"),
               std::string::npos);
     const Scene s = buildScene(parseCaseText(kTank));
     EXPECT_FALSE(s.fluid.loads.any());  // the paper's scheme unless asked
+    EXPECT_EQ(s.fluid.loads.gradientWeight, GradientWeight::paper);
 }
 
 // An ensemble member's perturbation moves every fluid particle by exactly
