@@ -20,8 +20,10 @@ double draft(const RunResult& r) {
 // Issue 16: within 3% of the expected draft at 300, 500 and 800 kg/m^3 (at
 // 300, 0.45 mm, a tenth of a particle), the level taken at the tank's outer
 // fifths, averaged, and the block's bob averaged over 1.5 s (~8 periods).
-// The shipped case runs the load options; the paper's scheme gives
-// -6.7%, -4.4% and 0.0% (docs/validation.md). Measured: -2.2%, -2.4%, -0.3%.
+// The shipped case runs the load options with the smooth gradient weight;
+// the paper's scheme gives -6.7%, -4.4% and 0.0% (docs/validation.md), the
+// load options with the paper's weight -2.2%, -2.4%, -0.3%. Measured
+// (session 18): +0.7%, -1.1%, +0.1%.
 TEST(FloatingBlock, DraftIsDensityRatioTimesHeight) {
     for (double rho : {300.0, 500.0, 800.0}) {
         const RunResult r = cases_test::runCase("floating_block.toml", {"blocks.0.density=" + std::to_string(rho)});
@@ -89,12 +91,14 @@ const double kBuoyancy = 1000 * 9.81 * 0.08 * 0.04;
 // (31 of 157 N/m on the base), so 5% of it is 1% of the uplift. With the
 // paper's scheme the result depended on the order (+1.5% or -14%: the
 // layered lattice next to the bed settled into one of two states); with the
-// load options the shipped case runs, +2.3..+2.7% (docs/validation.md).
+// load options +2.3..+2.7%, and with the smooth gradient weight the shipped
+// case now adds, +1.7..+2.2% (docs/validation.md).
 TEST(RestingBlock, VerticalFluidForceIsBuoyancyOnAPermeableBedInEveryOrder) {
     for (double f : fourOrders()) EXPECT_NEAR(f, kBuoyancy, 0.05 * kBuoyancy);
 }
 
-// Issue 16's criterion, 2% in each order: not met (+2.3..+2.7%).
+// Issue 16's criterion, 2% in each order: not met (+2.2% at skin 0.2, the
+// other three orders within 2%; +2.3..+2.7% with the paper's weight).
 TEST(RestingBlockKnownDiscrepancy, VerticalFluidForceWithinTwoPercentOfBuoyancyInEveryOrder) {
     for (double f : fourOrders()) EXPECT_NEAR(f, kBuoyancy, 0.02 * kBuoyancy);
 }
@@ -130,9 +134,11 @@ double towedDrag(const std::vector<std::string>& overrides) {
 // 40 cm below the surface of the 0.5 m tank, within 20%. And its drag
 // coefficient lies between 1.8 and 3.2: 2.1 for a square cylinder at
 // Re = 1e4 (Okajima 1982; Lyn et al. 1995), raised by the block's 8% of the
-// depth and the 2D wake, by at most half. Measured (session 13): 16.5 and
-// 40.2 N/m, C_D 8.1: the drag follows the pressure level, not the flow
-// (docs/validation.md, "A towed block").
+// depth and the 2D wake, by at most half. Measured (session 13, the paper's
+// gradient weight): 16.5 and 40.2 N/m, C_D 8.1: the drag follows the
+// pressure level, not the flow (docs/validation.md, "A towed block"). With
+// the smooth weight the case now runs (session 18): 4.76 and 7.25 N/m,
+// C_D 2.32; the ratio 1.52 still fails ("A smooth gradient weight").
 TEST(TowedBlockKnownDiscrepancy, DragIsASquareCylindersAndDoesNotDependOnDepth) {
     const double shallow = towedDrag({}), deep = towedDrag({"blocks.0.center=[0.25, 0.10]"});
     const double cd = shallow / (0.5 * 1000 * 0.32 * 0.32 * 0.04);
