@@ -51,9 +51,9 @@ struct LoadOptions {
     // compressed lattice does not make the gradient too large.
     bool renormalized = false;
     // The gradient's (and the divergence's) weight, GradientWeight::wendland
-    // instead of the paper's singular one: with it, a block moving through
-    // water under pressure is not resisted in proportion to the pressure
-    // (docs/validation.md, "A towed block").
+    // instead of the paper's singular one: with it, water under pressure
+    // resists a block moving through it far less in proportion to that
+    // pressure (docs/validation.md, "A smooth gradient weight").
     GradientWeight gradientWeight = GradientWeight::paper;
     // The options that add passes (the weight only changes a formula).
     bool any() const { return continuity || extrapolatedWalls || renormalized; }
