@@ -37,26 +37,27 @@ struct PairKernel {
     PairWeights both(double r2) const {
         const double inside = r2 < re2 ? 1.0 : 0.0;  // a select, not a jump
         const double r = std::sqrt(r2), q = 1.0 / r, a = re * q, b = r * invRe;
-        if (wendland) {
-            const double u = 1.0 - b;
-            return {inside * (a + b - 2.0), inside * (u * u * u)};
-        }
-        return {inside * (a + b - 2.0), inside * (a - b) * q * q};
+        return {inside * (a + b - 2.0), grad(inside, q, a, b)};
     }
     // The same operations as both(): the same bits.
     double gradOverR2(double r2) const {
         const double inside = r2 < re2 ? 1.0 : 0.0;
         const double r = std::sqrt(r2), q = 1.0 / r, a = re * q, b = r * invRe;
-        if (wendland) {
-            const double u = 1.0 - b;
-            return inside * (u * u * u);
-        }
-        return inside * (a - b) * q * q;
+        return grad(inside, q, a, b);
     }
     double w(double r2) const {
         const double inside = r2 < re2 ? 1.0 : 0.0;
         const double r = std::sqrt(r2);
         return inside * (re / r + r * invRe - 2.0);
+    }
+private:
+    // w_grad / r^2 from the terms of r that both() and gradOverR2() share.
+    double grad(double inside, double q, double a, double b) const {
+        if (wendland) {
+            const double u = 1.0 - b;
+            return inside * (u * u * u);
+        }
+        return inside * (a - b) * q * q;
     }
 };
 

@@ -68,6 +68,7 @@ TEST(Operators, GradientOfLinearPressureIsExact) {
     const double d = 0.01, re = 2.1 * d;
     Lattice L = makeLattice(d, re, 4);
     for (const GradientWeight weight : {GradientWeight::paper, GradientWeight::wendland}) {
+        SCOPED_TRACE(weight == GradientWeight::wendland ? "wendland" : "paper");
         const Reference ref = referenceValues(d, re, weight);
         const PairKernel k(re, weight);
         Vec a = Vec::Zero();
@@ -83,16 +84,16 @@ TEST(Operators, GradientOfLinearPressureIsExact) {
         pressureGradients(L.pl, L.pos.data(), P.data(), GradWeights{factor.data(), L.pos.data(), k}, L.all.data(), ref,
                           grad, gs);
         const Vec g = grad[L.centre];
-        EXPECT_NEAR((g - a).norm() / a.norm(), 0.0, 1e-9) << (weight == GradientWeight::wendland ? "wendland" : "paper");
+        EXPECT_NEAR((g - a).norm() / a.norm(), 0.0, 1e-9);
     }
 }
 
 // A lattice compressed to 0.98 d, with the reference values of d: the
 // paper's fixed factor D / n0_grad makes the gradient of a linear field too
 // large by the ratio of the compressed lattice's sum of w_grad to n0_grad
-// (5.4% here, 6.1% in 3D), the renormalized factor D / N_i gives it exactly (each N_i
-// summed here from the weight formula; only round-off remains). Both
-// gradient weights (Wendland's: 4% in 2D, 6.5% in 3D).
+// (5.4% here, 6.1% in 3D), the renormalized factor D / N_i gives it
+// exactly (each N_i summed here from the weight formula; only round-off
+// remains). Both gradient weights (Wendland's: 4% in 2D, 6.5% in 3D).
 TEST(Operators, RenormalizedGradientIsExactOnACompressedLattice) {
     const double d = 0.01, re = 2.1 * d;
     Lattice L = makeLattice(0.98 * d, re, 4);
@@ -118,7 +119,7 @@ TEST(Operators, RenormalizedGradientIsExactOnACompressedLattice) {
         pressureGradients(L.pl, L.pos.data(), P.data(), gw, L.all.data(), ref, paper, gs);
         renormalizedPressureGradients(L.pl, L.pos.data(), P.data(), gw, L.all.data(), norm.data(), renormalized, gs);
         const double ratio = norm[L.centre] / ref.n0Grad;
-        EXPECT_GT(ratio, 1.03);
+        EXPECT_GT(ratio, weight == GradientWeight::paper ? 1.05 : 1.03);
         EXPECT_NEAR((paper[L.centre] - ratio * a).norm() / a.norm(), 0.0, 1e-9);
         EXPECT_NEAR((renormalized[L.centre] - a).norm() / a.norm(), 0.0, 1e-9);
     }
