@@ -54,6 +54,14 @@ auto pairPush(const Vec* pos) {
     };
 }
 
+// The slope of the linear pressure fields the gradient tests take, Pa/m.
+Vec pressureSlope() {
+    Vec a = Vec::Zero();
+    a[0] = 1234.0;
+    a[kUp] = -9810.0;
+    return a;
+}
+
 // The finish that moves particle i by step times its total.
 auto moveBy(Vec* pos, double step) {
     return [pos, step](std::uint32_t i, const Vec& t) { pos[i] += step * t; };
@@ -71,9 +79,7 @@ TEST(Operators, GradientOfLinearPressureIsExact) {
         SCOPED_TRACE(weight == GradientWeight::wendland ? "wendland" : "paper");
         const Reference ref = referenceValues(d, re, weight);
         const PairKernel k(re, weight);
-        Vec a = Vec::Zero();
-        a[0] = 1234.0;
-        a[kUp] = -9810.0;
+        const Vec a = pressureSlope();
         std::vector<double> P(L.pos.size());
         for (std::size_t i = 0; i < P.size(); ++i) P[i] = 5000.0 + a.dot(L.pos[i]);
         std::vector<double> n, factor;
@@ -101,9 +107,7 @@ TEST(Operators, RenormalizedGradientIsExactOnACompressedLattice) {
         SCOPED_TRACE(weight == GradientWeight::wendland ? "wendland" : "paper");
         const Reference ref = referenceValues(d, re, weight);
         const PairKernel k(re, weight);
-        Vec a = Vec::Zero();
-        a[0] = 1234.0;
-        a[kUp] = -9810.0;
+        const Vec a = pressureSlope();
         std::vector<double> P(L.pos.size()), norm(L.pos.size(), 0.0);
         for (std::size_t i = 0; i < P.size(); ++i) {
             P[i] = 5000.0 + a.dot(L.pos[i]);
