@@ -65,10 +65,6 @@ std::optional<Checkpoint> readResume(const Scene& scene, const RunOptions& opt) 
     if (c.run.at("case").get<std::string>() != caseFingerprint(scene))
         throw CaseError("--resume: the case differs from the one " + checkpointPath(opt.outDir) +
                         " was written with (only time.end may change)");
-    if (c.run.at("threads").get<int>() != threadCount())
-        spdlog::warn("resuming with {} threads, checkpoint written with {}: with blocks or force metrics the sums "
-                     "are added in another order, so the result is no longer bit-identical", threadCount(),
-                     c.run.at("threads").get<int>());
     return c;
 }
 

@@ -78,10 +78,12 @@ gtest_discover_tests(stress_tests TEST_FILTER "Stress.*" PROPERTIES LABELS stres
 add_test(NAME Critical.SearchOnKnownOutcomes COMMAND /usr/bin/python3 -m unittest -v test_critical.Search
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
 set_tests_properties(Critical.SearchOnKnownOutcomes PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
-# The finder on coarse runs of block_dislodgement (about 2 minutes), in the default suite.
+# The finder on coarse runs of block_dislodgement (about 2 minutes), in the
+# default suite. The finder runs two processes at a time: PROCESSORS 2 keeps
+# ctest -j2 (./emps test) from starting another test beside it.
 add_test(NAME Critical.CoarseStudyBracketsTheThreshold COMMAND /usr/bin/python3 -m unittest -v test_critical.CoarseStudy
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
-set_tests_properties(Critical.CoarseStudyBracketsTheThreshold PROPERTIES LABELS validation TIMEOUT 1800
+set_tests_properties(Critical.CoarseStudyBracketsTheThreshold PROPERTIES LABELS validation TIMEOUT 1800 PROCESSORS 2
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;EMPS_CLI=$<TARGET_FILE:emps_cli>")
 
 # The figure scripts on a short run: every plot drawn, the animation a picture a frame.
@@ -93,7 +95,7 @@ set_tests_properties(Figures.PlotsAndAnimationOfARun PROPERTIES LABELS unit TIME
 # The finder on a scene whose threshold follows from friction (about a minute).
 add_test(NAME Critical.GateSlidesWhereFrictionGivesWay COMMAND /usr/bin/python3 -m unittest -v test_critical.KnownThreshold
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
-set_tests_properties(Critical.GateSlidesWhereFrictionGivesWay PROPERTIES LABELS validation TIMEOUT 1800
+set_tests_properties(Critical.GateSlidesWhereFrictionGivesWay PROPERTIES LABELS validation TIMEOUT 1800 PROCESSORS 2
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;EMPS_CLI=$<TARGET_FILE:emps_cli>")
 
 # The run's XDMF index opened in ParaView, as users open it (pvpython under a

@@ -124,19 +124,40 @@ TEST(Regression, DropJetLevelOutletCoarse) {
 
 // Deterministic results: the same case twice, and at 1 and 2 threads, gives
 // the same series to the last bit (rows are built and summed in a fixed
-// order). Holds for the fluid alone; the boundary-force sums that blocks and
-// some metrics use add one partial sum per thread, so there results are
-// deterministic for a given thread count only.
+// order; a block's load is summed over its particles serially, in particle
+// order). This is what lets ./emps test run one test per core at one thread
+// each, and ./emps sweep, ensemble and critical run one case per core: the
+// results are those of a run on every core.
+namespace {
+// A summary without what the clock and the thread count decide.
+nlohmann::json results(const RunResult& r) {
+    nlohmann::json j = r.summary;
+    for (const char* k : {"wall_seconds", "step_seconds", "output_seconds", "checkpoint_seconds",
+                          "particle_steps_per_second", "threads", "start_time"})
+        j.erase(k);
+    return j;
+}
+}  // namespace
+
 TEST(Regression, DeterministicAcrossRunsAndThreadCounts) {
-    const Regression c{"", "dam_break.toml", {"particles.spacing=0.005", "time.dt=1e-4", "time.output_interval=0.01"}, 0.1};
+    const Regression dam{"", "dam_break.toml", {"particles.spacing=0.005", "time.dt=1e-4", "time.output_interval=0.01"}, 0.1};
+    // A free block (load options, smooth gradient weight, collision model, Bullet) and the
+    // step face's load metric of the drop jet.
+    const Regression block{"", "floating_block.toml", {"time.output_interval=0.01"}, 0.2};
+    const Regression jet{"", "drop_jet.toml", {"time.output_interval=0.01"}, 0.1};
     const int saved = threadCount();
-    omp_set_num_threads(1);
-    const RunResult one = run(c);
-    omp_set_num_threads(2);
-    const RunResult two = run(c), again = run(c);
+    for (const Regression& c : {dam, block, jet}) {
+        omp_set_num_threads(1);
+        const RunResult one = run(c);
+        omp_set_num_threads(2);
+        const RunResult two = run(c), again = run(c);
+        ASSERT_EQ(one.status, "ok") << c.caseFile;
+        EXPECT_EQ(two.series, again.series) << c.caseFile;
+        EXPECT_EQ(one.series, two.series) << c.caseFile;
+        const nlohmann::json diff = nlohmann::json::diff(results(one), results(two));
+        EXPECT_TRUE(diff.empty()) << c.caseFile << ": " << diff.dump();
+    }
     omp_set_num_threads(saved);
-    EXPECT_EQ(two.series, again.series);
-    EXPECT_EQ(one.series, two.series);
 }
 
 // The optimisations change no result beyond round-off (issue 5): the neighbour

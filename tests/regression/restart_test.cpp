@@ -1,6 +1,6 @@
 // Checkpoint and restart (issue 6): a run stopped and resumed from its
 // checkpoint equals the run that went through, bit for bit for the fluid
-// (same thread count); with blocks within the tolerance Bullet allows.
+// (at any thread count); with blocks within the tolerance Bullet allows.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>

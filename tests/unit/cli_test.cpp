@@ -11,17 +11,20 @@
 
 namespace {
 
-
 struct Outcome {
     int code;       // exit code, or -signal when killed by one
     std::string text;
 };
 
-const std::filesystem::path kDir = std::filesystem::temp_directory_path() / "emps_cli_test";
+// One folder per test: the suite runs tests side by side (./emps test).
+std::filesystem::path testDir() {
+    return std::filesystem::temp_directory_path() / "emps_cli_test" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
 
 Outcome cli(const std::string& args) {
-    std::filesystem::create_directories(kDir);
-    const auto log = kDir / "log.txt";
+    std::filesystem::create_directories(testDir());
+    const auto log = testDir() / "log.txt";
     const std::string cmd = std::string(EMPS_CLI) + " " + args + " > " + log.string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     std::ifstream in(log);
@@ -34,8 +37,8 @@ Outcome cli(const std::string& args) {
 Outcome checkEdited(const std::string& from, const std::string& to, const std::string& extra = "") {
     std::string text = kTank;
     if (!from.empty()) text.replace(text.find(from), from.size(), to);
-    const auto path = kDir / "case.toml";
-    std::filesystem::create_directories(kDir);
+    const auto path = testDir() / "case.toml";
+    std::filesystem::create_directories(testDir());
     std::ofstream(path) << text << extra;
     return cli("check " + path.string());
 }
@@ -48,10 +51,10 @@ void expectRefused(const Outcome& o, const std::string& message) {
 
 TEST(CommandLine, GoodCaseChecksAndRuns) {
     EXPECT_EQ(checkEdited("", "").code, 0);
-    const auto path = (kDir / "case.toml").string();
-    const Outcome r = cli("run " + path + " --out " + (kDir / "out").string() + " --quiet");
+    const auto path = (testDir() / "case.toml").string();
+    const Outcome r = cli("run " + path + " --out " + (testDir() / "out").string() + " --quiet");
     EXPECT_EQ(r.code, 0) << r.text;
-    EXPECT_TRUE(std::filesystem::exists(kDir / "out" / "summary.json"));
+    EXPECT_TRUE(std::filesystem::exists(testDir() / "out" / "summary.json"));
 }
 
 // A 3D case given to emps_cli runs in emps_cli3d, its neighbour: the same
@@ -79,10 +82,10 @@ TEST(CommandLine, EachClassOfBadInputIsRefusedWithItsMessage) {
     expectRefused(checkEdited("", "", "[[blocks]]\ncenter = [0.1, 0.01]\nsize = [0.04, 0.04]\ndensity = 2300.0\nfriction = 0.6\n"),
                   "overlap");
     checkEdited("", "");  // the good case again
-    expectRefused(cli("check " + (kDir / "case.toml").string() + " --set time.dt=abc"), "time.dt");
-    expectRefused(cli("check " + (kDir / "case.toml").string() + " --set time.dtt=1e-4"), "time.dtt");
-    std::filesystem::remove_all(kDir / "empty");
-    expectRefused(cli("run " + (kDir / "case.toml").string() + " --resume --out " + (kDir / "empty").string()),
+    expectRefused(cli("check " + (testDir() / "case.toml").string() + " --set time.dt=abc"), "time.dt");
+    expectRefused(cli("check " + (testDir() / "case.toml").string() + " --set time.dtt=1e-4"), "time.dtt");
+    std::filesystem::remove_all(testDir() / "empty");
+    expectRefused(cli("run " + (testDir() / "case.toml").string() + " --resume --out " + (testDir() / "empty").string()),
                   "no checkpoint");
 }
 
@@ -96,7 +99,7 @@ TEST(CommandLine, VersionUsageErrorsAndStreams) {
     EXPECT_EQ(cli("run --no-such-option x.toml").code, 2);
     EXPECT_EQ(cli("").code, 2);
     EXPECT_EQ(cli("--help").code, 0);
-    const std::string out = (kDir / "stdout.txt").string();
+    const std::string out = (testDir() / "stdout.txt").string();
     const int status = std::system((std::string(EMPS_CLI) + " check /nonexistent/case.toml > " + out + " 2>/dev/null").c_str());
     EXPECT_EQ(WEXITSTATUS(status), 2);
     std::ifstream in(out);
