@@ -39,7 +39,7 @@ endfunction()
 
 emps_case_test(validation_tests validation/hydrostatic_test.cpp validation/dam_break_test.cpp validation/blocks_test.cpp
                validation/momentum_test.cpp validation/impact_test.cpp)
-gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation)
+gtest_discover_tests(validation_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation COST 100)
 # Criteria that the physics does not meet today (docs/validation.md). `./emps test`
 # leaves the labels known_discrepancy and long out unless asked: ./emps test -L known_discrepancy
 gtest_discover_tests(validation_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "known:"
@@ -57,9 +57,11 @@ gtest_discover_tests(regression_tests PROPERTIES LABELS regression)
 emps_case_test(regression_tests_3d SUFFIX 3d regression/restart_3d_test.cpp)
 gtest_discover_tests(regression_tests_3d TEST_PREFIX "3d:" PROPERTIES LABELS 3d)
 
-# The paper's case as shipped, in the default suite (about 3 minutes).
+# The paper's case as shipped, in the default suite (about 3 minutes on 2
+# cores, 6 on one). COST starts it first under ctest -j, also on a fresh
+# build that has no record of the tests' times yet.
 emps_case_test(paper_tests validation/drop_jet_paper_test.cpp)
-gtest_discover_tests(paper_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation TIMEOUT 1800)
+gtest_discover_tests(paper_tests TEST_FILTER "-*KnownDiscrepancy*" PROPERTIES LABELS validation TIMEOUT 1800 COST 1000)
 gtest_discover_tests(paper_tests TEST_FILTER "*KnownDiscrepancy*" TEST_PREFIX "known:"
                      PROPERTIES LABELS known_discrepancy TIMEOUT 1800)
 
