@@ -122,12 +122,6 @@ TEST(Regression, DropJetLevelOutletCoarse) {
     EXPECT_NEAR(r.summary["discharge_out"].get<double>() / r.summary["discharge_in"].get<double>(), 1.0, 0.03);
 }
 
-// Deterministic results: the same case twice, and at 1 and 2 threads, gives
-// the same series to the last bit (rows are built and summed in a fixed
-// order; a block's load is summed over its particles serially, in particle
-// order). This is what lets ./emps test run one test per core at one thread
-// each, and ./emps sweep, ensemble and critical run one case per core: the
-// results are those of a run on every core.
 namespace {
 // A summary without what the clock and the thread count decide.
 nlohmann::json results(const RunResult& r) {
@@ -139,11 +133,17 @@ nlohmann::json results(const RunResult& r) {
 }
 }  // namespace
 
+// Deterministic results: the same case twice, and at 1 and 2 threads, gives
+// the same series to the last bit (rows are built and summed in a fixed
+// order; a block's load is summed over its particles serially, in particle
+// order). This is what lets ./emps test run one test per core at one thread
+// each, and ./emps sweep, ensemble and critical run one case per core: the
+// results are those of a run on every core.
 TEST(Regression, DeterministicAcrossRunsAndThreadCounts) {
     const Regression dam{"", "dam_break.toml", {"particles.spacing=0.005", "time.dt=1e-4", "time.output_interval=0.01"}, 0.1};
-    // A free block (load options, smooth gradient weight, collision model, Bullet) and the
-    // step face's load metric of the drop jet.
-    const Regression block{"", "floating_block.toml", {"time.output_interval=0.01"}, 0.2};
+    // A free block in Bullet (load options, smooth gradient weight, and here the collision
+    // model) and the step face's load metric of the drop jet.
+    const Regression block{"", "floating_block.toml", {"time.output_interval=0.01", "stability.collision=true"}, 0.2};
     const Regression jet{"", "drop_jet.toml", {"time.output_interval=0.01"}, 0.1};
     const int saved = threadCount();
     for (const Regression& c : {dam, block, jet}) {
@@ -151,7 +151,7 @@ TEST(Regression, DeterministicAcrossRunsAndThreadCounts) {
         const RunResult one = run(c);
         omp_set_num_threads(2);
         const RunResult two = run(c), again = run(c);
-        ASSERT_EQ(one.status, "ok") << c.caseFile;
+        EXPECT_EQ(one.status, "ok") << c.caseFile;
         EXPECT_EQ(two.series, again.series) << c.caseFile;
         EXPECT_EQ(one.series, two.series) << c.caseFile;
         const nlohmann::json diff = nlohmann::json::diff(results(one), results(two));
