@@ -65,6 +65,14 @@ private:
     }
 };
 
+// The summary without what depends on the wall clock.
+inline nlohmann::json physics(nlohmann::json j) {
+    for (const char* k : {"wall_seconds", "particle_steps_per_second", "step_seconds", "output_seconds",
+                          "checkpoint_seconds", "start_time"})
+        j.erase(k);
+    return j;
+}
+
 // The series [[t, value], ...] of the probe called name in a run's summary.
 // A run without it throws: a comparison over no samples would pass.
 inline const nlohmann::json& probeSeries(const RunResult& r, const std::string& name) {

@@ -123,12 +123,10 @@ TEST(Regression, DropJetLevelOutletCoarse) {
 }
 
 namespace {
-// A summary without what the clock and the thread count decide.
+// The summary without what the clock and the thread count decide.
 nlohmann::json results(const RunResult& r) {
-    nlohmann::json j = r.summary;
-    for (const char* k : {"wall_seconds", "step_seconds", "output_seconds", "checkpoint_seconds",
-                          "particle_steps_per_second", "threads", "start_time"})
-        j.erase(k);
+    nlohmann::json j = cases_test::physics(r.summary);
+    j.erase("threads");
     return j;
 }
 }  // namespace

@@ -1,7 +1,6 @@
 #pragma once
 // What the restart tests of both dimensions share: a run into a directory
-// (stopped or resumed), its summary without the wall clock, and the
-// comparison of two particle sets to the last bit.
+// (stopped or resumed) and the comparison of two particle sets to the last bit.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,13 +33,7 @@ inline RunResult runInto(const std::string& dir, const std::string& caseName, co
     return runScene(scene, opt);
 }
 
-// The summary without what depends on the wall clock.
-inline nlohmann::json physics(nlohmann::json j) {
-    for (const char* k : {"wall_seconds", "particle_steps_per_second", "step_seconds", "output_seconds",
-                          "checkpoint_seconds", "start_time"})
-        j.erase(k);
-    return j;
-}
+using cases_test::physics;
 
 // Every frame's positions, in the order of the frames.
 inline std::vector<std::vector<double>> framePositions(const std::string& dir) {
