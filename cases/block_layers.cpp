@@ -1,6 +1,7 @@
 #include "cases/builders.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 #include "cases/random.hpp"
@@ -8,13 +9,42 @@
 namespace emps {
 
 namespace {
-// The highest support under x0..x1: the bed there, or a block already placed.
-double supportUnder(const Scene& s, const std::vector<BlockSpec>& placed, double x0, double x1) {
-    double top = bedUnder(s.geometry, x0, x1);
-    for (const auto& b : placed)
-        if (b.center[0] - 0.5 * b.size[0] < x1 && x0 < b.center[0] + 0.5 * b.size[0])
-            top = std::max(top, b.center[kUp] + 0.5 * b.size[kUp]);
+// Whether two blocks' footprints overlap along axis a.
+bool overlapsAlong(const BlockSpec& a, const BlockSpec& b, int axis) {
+    return std::abs(a.center[axis] - b.center[axis]) < 0.5 * (a.size[axis] + b.size[axis]) - 1e-9;
+}
+
+// The highest support under block b's footprint: the bed there (every solid
+// spans a 3D channel's width), or a block already placed.
+double supportUnder(const Scene& s, const std::vector<BlockSpec>& placed, const BlockSpec& b) {
+    double top = bedUnder(s.geometry, b.center[0] - 0.5 * b.size[0], b.center[0] + 0.5 * b.size[0]);
+    for (const auto& p : placed) {
+        bool under = overlapsAlong(p, b, 0);
+        for (int a = 1; a < kUp; ++a) under = under && overlapsAlong(p, b, a);
+        if (under) top = std::max(top, p.center[kUp] + 0.5 * p.size[kUp]);
+    }
     return top;
+}
+
+// In 3D, the lanes across the channel: the y of each lane's start, lanes
+// `lane` wide and `gap` apart within [y0, y1]. In 2D, one lane.
+std::vector<double> laneStarts(const CaseReader& in, const Scene& s, const std::string& key, double lane, double gap) {
+    if constexpr (kDim == 2) {
+        for (const char* k : {"y_start", "y_end"})
+            if (in.has(key + k)) in.fail(key + k, "is the layer's extent across the channel, which only a 3D case has");
+        return {0.0};
+    } else {
+        const double lo = s.geometry.open.lo[1], hi = s.geometry.open.hi[1];
+        const double y0 = in.number(key + "y_start", lo + gap), y1 = in.number(key + "y_end", hi - gap);
+        if (y0 < lo - 1e-9 || y1 > hi + 1e-9 || !(y1 > y0))
+            in.fail(key + "y_end", fmt::format("the layer must lie across the open space, y in [{}, {}] m, with y_end > "
+                                               "y_start (got [{}, {}])", lo, hi, y0, y1));
+        std::vector<double> starts;
+        for (double y = y0; y + lane <= y1 + 1e-9; y += lane + gap) starts.push_back(y);
+        if (starts.empty())
+            in.fail(key + "y_end", fmt::format("leaves no room across the channel for a lane of size_max ({} m)", lane));
+        return starts;
+    }
 }
 }  // namespace
 
@@ -23,7 +53,11 @@ double supportUnder(const Scene& s, const std::vector<BlockSpec>& placed, double
 // spacings (a block's particles stand on the lattice: a width between two
 // lattice counts would give the fluid one size and Bullet another), heights
 // height_ratio times the width (rounded likewise), gap between neighbours,
-// each resting on whatever lies below it.
+// each resting on whatever lies below it. In 3D a block is square in plan
+// (its width both ways), and the rows run in lanes across the channel
+// between y_start and y_end (default: gap from either side wall), each lane
+// as wide as size_max and gap from the next, a block centred in its lane to
+// the nearest spacing.
 namespace {
 constexpr double kMaxLayerBlocks = 2000;  // 60 times the shipped armour layer's
 }  // namespace
@@ -53,16 +87,25 @@ std::vector<BlockSpec> readBlockLayers(const CaseReader& in, const Scene& s) {
         if (seed < 0) in.fail(key + "seed", "must be >= 0");
         std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
         const std::size_t first = out.size();
+        const double lane = std::max(2.0, std::round(hi / d)) * d;  // the widest block a draw gives
+        const std::vector<double> lanes = laneStarts(in, s, key, lane, gap);
         for (long row = 0; row < rows; ++row) {
             std::vector<BlockSpec> below(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-            for (double x = x0;;) {
-                const double w = std::max(2.0, std::round((lo + (hi - lo) * unitDraw(rng)) / d)) * d;
-                const double h = std::max(2.0, std::round(ratio * w / d)) * d;
-                if (x + w > x1 + 1e-9) break;
-                spec.size = planar(w, h);
-                spec.center = planar(x + 0.5 * w, supportUnder(s, below, x, x + w) + 0.5 * h);
-                out.push_back(spec);
-                x += w + gap;
+            for (const double y : lanes) {
+                for (double x = x0;;) {
+                    const double w = std::max(2.0, std::round((lo + (hi - lo) * unitDraw(rng)) / d)) * d;
+                    const double h = std::max(2.0, std::round(ratio * w / d)) * d;
+                    if (x + w > x1 + 1e-9) break;
+                    spec.size = planar(w, h);
+                    spec.center = planar(x + 0.5 * w, 0.0);
+                    if constexpr (kDim == 3) {
+                        spec.size[1] = w;
+                        spec.center[1] = y + std::round(0.5 * (lane - w) / d) * d + 0.5 * w;
+                    }
+                    spec.center[kUp] = supportUnder(s, below, spec) + 0.5 * h;
+                    out.push_back(spec);
+                    x += w + gap;
+                }
             }
         }
         if (out.size() == first) in.fail(key + "x_end", "leaves no room for a block of size_min");

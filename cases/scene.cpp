@@ -39,14 +39,11 @@ void readDimension(const CaseReader& in) {
                                          dim == 3 ? "emps_cli3d" : "emps_cli"));
 }
 
-// The scenes and parts that have a 3D layout so far (issue 21): the tanks
-// and the drop-jet channel, with blocks placed one by one.
+// The scenes that have a 3D layout so far (issue 21): the tanks and the drop-jet channel.
 void checkBuiltIn3D(const CaseReader& in, const Scene& s) {
     if constexpr (kDim == 3) {
         if (s.type != "hydrostatic" && s.type != "dam_break" && s.type != "drop_jet")
             in.fail("scene", fmt::format("'{}' has no 3D layout yet (3D scenes: hydrostatic, dam_break, drop_jet)", s.type));
-        if (in.arrayLength("block_layers") > 0)
-            in.fail("block_layers", "has no 3D layout yet: place a 3D case's blocks one by one ([[blocks]])");
     }
 }
 

@@ -207,7 +207,7 @@ TEST(CaseFile, BlockLayersRestWithoutOverlapAndFollowTheirSeed) {
     const auto top = std::max_element(two.begin(), two.end(), [](const auto& p, const auto& q) { return p.center[kUp] < q.center[kUp]; });
     EXPECT_GT(top->center[kUp] - 0.5 * top->size[kUp], 0.01);
     for (const std::string bad : {"block_layers.0.size_min=0.005", "block_layers.0.x_end=0.0", "block_layers.0.rows=3",
-                                  "block_layers.0.size_max=0.01"})
+                                  "block_layers.0.size_max=0.01", "block_layers.0.y_start=0.0"})
         try {
             blocks({bad});
             ADD_FAILURE() << bad << " was accepted";

@@ -1,7 +1,11 @@
 // The scene builders in 3D (linked to the 3D libraries, run as 3d:...): the
 // tank's box of walls, the channel between its side walls, blocks oriented
-// by quaternions, and the parts without a 3D layout refused.
+// by quaternions, armour layers across the channel, and what has no 3D
+// layout refused.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -65,10 +69,50 @@ TEST(Scene3D, ChannelLiesBetweenItsSideWalls) {
         }
 }
 
+// [[block_layers]] in 3D: blocks square in plan, in lanes across the
+// channel within the layer's y range, each on the bed or on the row below,
+// no two overlapping, the same for a seed.
+TEST(Scene3D, BlockLayersFillLanesAcrossTheChannel) {
+    const std::string jet = std::string(EMPS_SOURCE_DIR) + "/cases/3d/drop_jet.toml";
+    const std::string layer = "block_layers=[{x_start=0.02, x_end=0.3, size_min=0.02, size_max=0.03, gap=0.005, "
+                              "density=2300.0, friction=0.6, seed=1";
+    auto blocks = [&](const std::string& extra) { return buildScene(loadCaseTable(jet, {layer + extra + "}]"})).rigid->blocks; };
+    const auto a = blocks(""), again = blocks("");
+    const double d = 0.01;  // the 3D channel's spacing
+    std::vector<double> lanes;
+    for (std::size_t b = 0; b < a.size(); ++b) {
+        const Vec& c = a[b].center;
+        const Vec& sz = a[b].size;
+        EXPECT_DOUBLE_EQ(sz[0], sz[1]);
+        EXPECT_NEAR(std::remainder(sz[0], d), 0.0, 1e-12);
+        EXPECT_GE(c[1] - 0.5 * sz[1], 0.005 - 1e-12);  // gap from the side walls by default
+        EXPECT_LE(c[1] + 0.5 * sz[1], 0.095 + 1e-12);
+        EXPECT_NEAR(c[2] - 0.5 * sz[2], 0.0, 1e-12);  // on the flat bed below the drop
+        EXPECT_EQ(c, again[b].center);
+        if (std::find(lanes.begin(), lanes.end(), c[1]) == lanes.end()) lanes.push_back(c[1]);
+    }
+    EXPECT_GE(lanes.size(), 2u);  // two lanes of 3 cm fit in 9 cm with 5 mm between them
+    EXPECT_GE(a.size(), 2u * 8u);
+    // Two rows: every block of the second rests on one of the first, and none overlaps another.
+    const auto two = blocks(", rows=2");
+    ASSERT_GT(two.size(), a.size());
+    int raised = 0;
+    for (std::size_t p = 0; p < two.size(); ++p) {
+        raised += two[p].center[2] - 0.5 * two[p].size[2] > 0.01;
+        for (std::size_t q = p + 1; q < two.size(); ++q) {
+            bool overlap = true;
+            for (int ax = 0; ax < 3; ++ax)
+                overlap = overlap && std::abs(two[p].center[ax] - two[q].center[ax]) <
+                                         0.5 * (two[p].size[ax] + two[q].size[ax]) - 1e-9;
+            EXPECT_FALSE(overlap) << "blocks " << p << " and " << q;
+        }
+    }
+    EXPECT_GT(raised, 0);
+    const std::string narrow = errorOf(jet, {layer + ", y_start=0.04, y_end=0.06}]"});
+    EXPECT_NE(narrow.find("block_layers.0.y_end"), std::string::npos) << narrow;
+}
+
 TEST(Scene3D, WhatHasNo3DLayoutIsRefusedByKey) {
-    const std::string layers = errorOf(kCase, {"block_layers=[{x_start=0.02, x_end=0.1}]"});
-    EXPECT_NE(layers.find("block_layers"), std::string::npos) << layers;
-    EXPECT_NE(layers.find("no 3D layout"), std::string::npos) << layers;
     // A 3D block: placed one by one, oriented by a unit quaternion, not by a 2D angle.
     const std::string block = "blocks=[{center=[0.05, 0.03, 0.02], size=[0.02, 0.02, 0.02], density=2400.0, friction=0.6";
     EXPECT_EQ(errorOf(kCase, {block + ", orientation=[0.9238795, 0.0, 0.3826834, 0.0]}]"}), "");
