@@ -49,6 +49,42 @@ class Search(unittest.TestCase):
 
 
 
+class Study(unittest.TestCase):
+    """scripts/critical_study.py on a search written by hand: Isbash's C and
+    the Shields band worked out here from their definitions."""
+
+    def test_isbash_and_shields_coefficients_of_a_search(self):
+        import json
+        import math
+        import tempfile
+        import critical_study
+        with tempfile.TemporaryDirectory() as top:
+            search = os.path.join(top, "s")
+            os.makedirs(os.path.join(search, "below"))
+            ends = {"value": 0.3, "dir": "below", "approach_velocity": 0.32, "top_velocity": 0.1, "mobility": 0.02,
+                    "mean_drag": 7.0, "mean_lift": 1.0}
+            json.dump({"key": "inflow.velocity", "block": 0, "bracket": [0.3, 0.31], "critical_value": 0.305,
+                       "monotone": True, "runs": [{}, {}, {}], "last_without_motion": ends,
+                       "first_with_motion": dict(ends, value=0.31)}, open(os.path.join(search, "critical.json"), "w"))
+            json.dump({"target_depth": 0.15, "blocks": [{"size": [0.04, 0.04], "density": 2300.0, "relative_density": 1.3}]},
+                      open(os.path.join(search, "below", "summary.json"), "w"))
+            out = os.path.join(top, "study")
+            self.assertEqual(critical_study.main([search, "--out", out]), 0)
+            row = json.load(open(out + ".json"))[0]
+            scale = math.sqrt(2 * 9.81 * 1.3 * 0.04)
+            self.assertAlmostEqual(row["c_mean"], 0.305 / scale)
+            self.assertAlmostEqual(row["c_approach"], 0.32 / scale)
+            # theta = u*^2 / (g Delta D) at the depth-mean velocity C sqrt(2 g Delta D), u* by the rough log law
+            for theta, c in zip((0.03, 0.06), row["c_shields"]):
+                ustar = c * scale / (5.75 * math.log10(12 * 0.15 / 0.04))
+                self.assertAlmostEqual(ustar ** 2 / (9.81 * 1.3 * 0.04), theta)
+            self.assertTrue(os.path.exists(out + ".png") and os.path.exists(out + ".md"))
+            other = json.load(open(os.path.join(search, "critical.json")))
+            json.dump(dict(other, key="blocks.0.density"), open(os.path.join(search, "critical.json"), "w"))
+            with self.assertRaises(SystemExit):
+                critical_study.main([search, "--out", out])
+
+
 @unittest.skipUnless(os.environ.get("EMPS_CLI"), "needs EMPS_CLI, the solver's command line (ctest sets it)")
 class CoarseStudy(unittest.TestCase):
     """The finder on real runs: block_dislodgement at d = 10 mm, the edge

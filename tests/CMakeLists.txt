@@ -80,6 +80,10 @@ gtest_discover_tests(stress_tests TEST_FILTER "Stress.*" PROPERTIES LABELS stres
 add_test(NAME Critical.SearchOnKnownOutcomes COMMAND /usr/bin/python3 -m unittest -v test_critical.Search
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
 set_tests_properties(Critical.SearchOnKnownOutcomes PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# The single-block study's table (scripts/critical_study.py) on a search written by hand.
+add_test(NAME Critical.StudyTable COMMAND /usr/bin/python3 -m unittest -v test_critical.Study
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
+set_tests_properties(Critical.StudyTable PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 # The finder on coarse runs of block_dislodgement (about 2 minutes), in the
 # default suite. The finder runs two processes at a time: PROCESSORS 2 keeps
 # ctest -j2 (./emps test) from starting another test beside it.
