@@ -79,7 +79,7 @@ TEST(Scene3D, BlockLayersFillLanesAcrossTheChannel) {
     auto blocks = [&](const std::string& extra) { return buildScene(loadCaseTable(jet, {layer + extra + "}]"})).rigid->blocks; };
     const auto a = blocks(""), again = blocks("");
     const double d = 0.01;  // the 3D channel's spacing
-    std::vector<double> lanes;
+    std::vector<int> lanes;  // a lane is size_max wide, gap from the next
     for (std::size_t b = 0; b < a.size(); ++b) {
         const Vec& c = a[b].center;
         const Vec& sz = a[b].size;
@@ -89,7 +89,8 @@ TEST(Scene3D, BlockLayersFillLanesAcrossTheChannel) {
         EXPECT_LE(c[1] + 0.5 * sz[1], 0.095 + 1e-12);
         EXPECT_NEAR(c[2] - 0.5 * sz[2], 0.0, 1e-12);  // on the flat bed below the drop
         EXPECT_EQ(c, again[b].center);
-        if (std::find(lanes.begin(), lanes.end(), c[1]) == lanes.end()) lanes.push_back(c[1]);
+        const int lane = static_cast<int>((c[1] - 0.005) / (0.03 + 0.005));
+        if (std::find(lanes.begin(), lanes.end(), lane) == lanes.end()) lanes.push_back(lane);
     }
     EXPECT_GE(lanes.size(), 2u);  // two lanes of 3 cm fit in 9 cm with 5 mm between them
     EXPECT_GE(a.size(), 2u * 8u);
