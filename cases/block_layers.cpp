@@ -87,14 +87,15 @@ std::vector<BlockSpec> readBlockLayers(const CaseReader& in, const Scene& s) {
         if (seed < 0) in.fail(key + "seed", "must be >= 0");
         std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
         const std::size_t first = out.size();
-        const double lane = std::max(2.0, std::round(hi / d)) * d;  // the widest block a draw gives
+        auto whole = [d](double v) { return std::max(2.0, std::round(v / d)) * d; };  // at least two spacings
+        const double lane = whole(hi);  // the widest block a draw gives
         const std::vector<double> lanes = laneStarts(in, s, key, lane, gap);
         for (long row = 0; row < rows; ++row) {
             std::vector<BlockSpec> below(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
             for (const double y : lanes) {
                 for (double x = x0;;) {
-                    const double w = std::max(2.0, std::round((lo + (hi - lo) * unitDraw(rng)) / d)) * d;
-                    const double h = std::max(2.0, std::round(ratio * w / d)) * d;
+                    const double w = whole(lo + (hi - lo) * unitDraw(rng));
+                    const double h = whole(ratio * w);
                     if (x + w > x1 + 1e-9) break;
                     spec.size = planar(w, h);
                     spec.center = planar(x + 0.5 * w, 0.0);

@@ -42,7 +42,7 @@ def study(folder):
         sys.exit(f"critical_study: {folder} varies {c['key']}, not inflow.velocity")
     if not c["bracket"]:
         sys.exit(f"critical_study: {folder} has no bracket: {c.get('note', '')}")
-    below, above = c["last_without_motion"], c["first_with_motion"]
+    below = c["last_without_motion"]
     with open(os.path.join(folder, below["dir"], "summary.json")) as f:
         s = json.load(f)
     b = s["blocks"][c["block"]]
@@ -54,7 +54,7 @@ def study(folder):
             "depth": depth, "bracket": [lo, hi], "critical": c["critical_value"], "monotone": c["monotone"],
             "runs": len(c["runs"]), "approach": below["approach_velocity"], "top": below["top_velocity"],
             "mobility": below["mobility"], "drag": below["mean_drag"], "lift": below["mean_lift"],
-            "c_mean": c["critical_value"] / scale,
+            "c_mean": c["critical_value"] / scale, "c_bracket": [lo / scale, hi / scale],
             "c_approach": below["approach_velocity"] / scale if below["approach_velocity"] is not None else None,
             "c_shields": [shields_c(t, depth, size) for t in SHIELDS]}
 
@@ -77,7 +77,7 @@ def main(argv):
                      tablefmt="github", floatfmt=".3g")
     with open(args.out + ".md", "w") as f:
         f.write("Isbash's C = U / sqrt(2 g Δ D): 0.86 (exposed) to 1.20 (embedded). 'below': the run nearest the "
-                "threshold in which the block stayed (indicators over its 4 s free).\n\n" + table + "\n")
+                "threshold in which the block stayed (indicators over its free window).\n\n" + table + "\n")
     with open(args.out + ".json", "w") as f:
         json.dump(rows, f, indent=1)
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -85,8 +85,7 @@ def main(argv):
     ax.axhspan(*ISBASH, color="tab:green", alpha=0.2, label="Isbash 0.86-1.20")
     for i, r in enumerate(rows):
         ax.plot([i, i], r["c_shields"], color="tab:purple", lw=6, alpha=0.4, label="Shields 0.03-0.06" if i == 0 else None)
-        lo, hi = (v / math.sqrt(2 * G * r["delta"] * r["size"]) for v in r["bracket"])
-        ax.errorbar(i - 0.1, r["c_mean"], yerr=[[r["c_mean"] - lo], [hi - r["c_mean"]]], fmt="o", color="tab:blue",
+        ax.errorbar(i - 0.1, r["c_mean"], yerr=[[r["c_mean"] - r["c_bracket"][0]], [r["c_bracket"][1] - r["c_mean"]]], fmt="o", color="tab:blue",
                     label="on the inflow velocity (bracket)" if i == 0 else None)
         if r["c_approach"] is not None:
             ax.plot(i + 0.1, r["c_approach"], "s", color="tab:red", label="on the approach velocity" if i == 0 else None)
