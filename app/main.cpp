@@ -90,6 +90,10 @@ int main(int argc, char** argv) {
         spdlog::info("{}: {} steps in {:.1f} s, {:.3g} particle-steps/s, status: {}", scene.name,
                      res.summary["steps"].get<long>(), res.summary["wall_seconds"].get<double>(),
                      res.summary["particle_steps_per_second"].get<double>(), res.status);
+        if (res.summary.value("inflow_depth_at_bound", false))
+            spdlog::warn("{}: the subcritical inflow's depth ended at its bound ({:.4g} m; half or twice inflow.depth): "
+                         "the water at inflow.follow_distance is not the flow the buffer feeds",
+                         scene.name, res.summary["inflow_depth"].get<double>());
         return res.status == "ok" ? 0 : 3;
     } catch (const emps::CaseError& e) {
         spdlog::error("{}", e.what());

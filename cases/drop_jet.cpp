@@ -74,8 +74,14 @@ void buildDropJet(const CaseReader& in, Scene& s) {
                                            mode));
     c.subcriticalInflow = mode == "subcritical";
     c.followTime = in.positive("inflow.follow_time", c.followTime);
-    if (!c.subcriticalInflow && in.has("inflow.follow_time"))
-        in.fail("inflow.follow_time", "applies only with inflow.mode = \"subcritical\"");
+    c.followDistance = in.positive("inflow.follow_distance", c.inflowDepth);
+    for (const char* key : {"inflow.follow_time", "inflow.follow_distance"})
+        if (!c.subcriticalInflow && in.has(key)) in.fail(key, "applies only with inflow.mode = \"subcritical\"");
+    const double bufferEnd = -c.upstreamLength + c.bufferLayers * d;
+    if (c.subcriticalInflow && bufferEnd + c.followDistance + 1.5 * d >= 0)
+        in.fail("inflow.follow_distance", fmt::format("the depth the buffer follows is read over the upstream bed: it must be "
+                                                      "below {:.4g} m (upstream_length less the buffer and 1.5 spacings)",
+                                                      -bufferEnd - 1.5 * d));
     if (c.stepHeight + c.inflowDepth >= c.wallHeight) in.fail("channel.wall_height", "must exceed step_height + inflow depth");
 
     c.outlet = in.text("outlet.type");

@@ -32,6 +32,7 @@ struct Channel {
     int bufferLayers = 4;
     bool subcriticalInflow = false;  // inflow.mode = "subcritical": discharge imposed, depth follows the water
     double followTime = 0.5;         // s, the subcritical buffer's relaxation time
+    double followDistance = 0;       // m past the buffer's end where it reads the depth (default: the inflow depth)
     std::string outlet;        // "sill" or "level"
     double sillHeight = 0, sillLength = 0, sillX = 0;
     double targetDepth = 0;    // tailwater-level outlet, m

@@ -27,15 +27,22 @@ void OpenChannel::setFollowedDepth(double depth) {
     velocity_ = spec_.depth * spec_.velocity / (layers_ * d_);
 }
 
-// Subcritical inflow: the depth over the 3 d just past the buffer's end, relaxed.
+// Subcritical inflow: the depth of the water followDistance past the
+// buffer's end, relaxed. Read right at the buffer's end, the depth would be
+// that of the columns the buffer has just released: the buffer would follow
+// itself, and any bias of the reading (the water's compression, water piled
+// against the columns) would carry its depth away (docs/validation.md).
 void OpenChannel::follow(const Particles& p, double dt) {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
-    const double h = depthAt(p, bufferEnd + 1.5 * d_, d_, spec_.width);
-    // Within half and twice the stated depth: the buffer's own released
-    // columns are part of what it measures, so without bounds a disturbance
-    // that deepens (or drains) the water there can run away with the depth.
+    const double h = depthAt(p, bufferEnd + std::max(spec_.followDistance, 1.5 * d_), d_, spec_.width);
+    // Within half and twice the stated depth, a bound against a disturbance
+    // at the reading section.
     setFollowedDepth(std::clamp(followed_ + std::min(1.0, dt / spec_.followTime) * (h - followed_), 0.5 * spec_.depth,
                            2.0 * spec_.depth));
+}
+
+bool OpenChannel::followedAtBound() const {
+    return spec_.followDepth && (followed_ <= 0.5 * spec_.depth || followed_ >= 2.0 * spec_.depth);
 }
 
 // A column of layers_ particles at x (3D: one across every lattice point of

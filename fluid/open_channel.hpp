@@ -17,11 +17,13 @@ struct OpenChannelSpec {
     double velocity = 0;      // v_in, m/s
     int bufferLayers = 4;     // columns of imposed velocity
     // Subcritical inflow: the discharge depth * velocity is imposed, the
-    // buffer's depth follows the water just downstream of it (relaxed over
-    // followTime) and its velocity is the discharge over that depth. Off:
-    // depth and velocity both imposed (the paper's supercritical inflow).
+    // buffer's depth follows the water followDistance downstream of it
+    // (relaxed over followTime) and its velocity is the discharge over that
+    // depth. Off: depth and velocity both imposed (the paper's supercritical
+    // inflow).
     bool followDepth = false;
-    double followTime = 0.5;  // s
+    double followTime = 0.5;      // s
+    double followDistance = 0.0;  // m past the buffer's end
     double width = 1;         // the channel's extent in y, m (3D: columns enter across it; 2D: per metre)
     double outletX = 0;       // particles past it are removed, m
     // Tailwater-level outlet (off when targetDepth == 0): fluid in the sink
@@ -62,6 +64,8 @@ public:
     // The buffer's depth and velocity now (the spec's, unless it follows the water).
     double inflowDepth() const { return layers_ * d_; }
     double inflowVelocity() const { return velocity_; }
+    // A subcritical buffer whose depth is held at half or twice the stated one.
+    bool followedAtBound() const;
     const OpenChannelSpec& spec() const { return spec_; }
 
     // What a checkpoint holds beyond the particles.

@@ -22,6 +22,7 @@ OpenChannelSpec openChannelSpec(const Channel& c, double width) {
     o.width = width;
     o.followDepth = c.subcriticalInflow;
     o.followTime = c.followTime;
+    o.followDistance = c.followDistance;
     o.outletX = c.downstreamLength;
     if (c.outlet == "level") {
         o.targetDepth = c.targetDepth;
@@ -130,6 +131,10 @@ void Simulation::finish(nlohmann::json& j, std::map<std::string, Series>& series
         j["inflow_particles_added"] = channel_->added();
         j["outflow_particles_removed"] = channel_->removed();
         if (scene_.channel->outlet == "level") j["outlet_crest"] = channel_->crest();
+        if (scene_.channel->subcriticalInflow) {
+            j["inflow_depth"] = channel_->inflowDepth();
+            j["inflow_depth_at_bound"] = channel_->followedAtBound();
+        }
     }
     metrics_->finish(j, arrays);
     // The blocks' indicators over the drop jet's averaging window, elsewhere over the last half.

@@ -1,6 +1,7 @@
 // Numerical stability under stress (issue 6), label `stress`
 // (./emps test -L stress, ~6 min); StressShort.* is the short version in the
 // default suite. Maps and figures: docs/stability.md.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -75,6 +76,40 @@ TEST(Stress, DropJetDoubledInflow) {
     std::printf("q_in %.4f (target %.4f), q_out %.4f m^2/s\n", qIn, target, r.summary["discharge_out"].get<double>());
     EXPECT_NEAR(qIn / target, 1.0, 0.02);
     EXPECT_NEAR(r.summary["discharge_out"].get<double>() / qIn, 1.0, 0.10);
+}
+
+// The subcritical inflow of cases/critical_block.toml at d = 1 cm, at the
+// velocity whose run blew up in session 20 (0.3417 m/s, Fr 0.28): the
+// buffer's depth must follow the water downstream, not its own columns.
+// Read at its own end, it rose to 24 cm over a 15-17 cm pool by 3 s and fed
+// a fall of water into it (docs/validation.md). The buffer's depth is whole
+// layers (half a spacing off) and follows the water's fluctuating depth over
+// 0.5 s: 2 d of the mean surface (the 8 s run gives 0.17 against 0.172 m).
+TEST(StressShort, SubcriticalInflowFollowsTheWaterDownstream) {
+    const double d = 0.01;
+    const RunResult r = cases_test::runCase("critical_block.toml",
+                                            {"particles.spacing=0.01", "time.dt=2e-4", "inflow.velocity=0.341667",
+                                             "diagnostics.average_window=3", "time.output_interval=0.25"},
+                                            6.0);
+    ASSERT_EQ(r.status, "ok");
+    EXPECT_FALSE(r.summary["inflow_depth_at_bound"].get<bool>());
+    // The mean surface where the buffer reads it (15 cm past its end at
+    // x = -0.26 m), and over the 7 cm past the buffer where a fall would
+    // stand. The bin at the buffer's end is left out: the water stands up to
+    // 4 cm higher there, with either reading (docs/validation.md).
+    double reach = 0, n = 0, highest = 0;
+    for (const auto& pt : r.summary["surface_profile"]) {
+        const double x = pt[0].get<double>(), z = pt[1].get<double>();
+        if (x > -0.16 && x < -0.10) reach += z, n += 1;
+        if (x > -0.25 && x < -0.18) highest = std::max(highest, z);
+    }
+    ASSERT_GT(n, 0);
+    reach /= n;
+    const double buffer = r.summary["inflow_depth"].get<double>();
+    std::printf("inflow depth %.3f m, mean surface at x = -0.16 to -0.10 m %.4f m, highest over -0.25 to -0.18 m %.4f m\n",
+                buffer, reach, highest);
+    EXPECT_NEAR(buffer, reach, 2 * d);
+    EXPECT_LT(highest, reach + 2 * d);
 }
 
 // The map of docs/stability.md: the dam break with an obstacle at d = 1 cm

@@ -253,3 +253,23 @@ TEST(CaseFile, TooLargeOrTooCoarseCasesNameTheirRootCause) {
         EXPECT_LT(seconds, 2.0) << what;
     }
 }
+
+// The subcritical buffer reads the depth it follows over the upstream bed,
+// and its keys belong to the subcritical mode only.
+TEST(CaseFile, SubcriticalFollowDistanceLiesOverTheUpstreamBed) {
+    const std::string path = std::string(EMPS_SOURCE_DIR) + "/cases/critical_block.toml";
+    auto error = [&](const std::vector<std::string>& o) {
+        try {
+            buildScene(loadCaseTable(path, o));
+        } catch (const CaseError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_EQ(error({}), "");
+    EXPECT_EQ(error({"inflow.follow_distance=0.2"}), "");
+    EXPECT_NE(error({"inflow.follow_distance=0.3"}).find("inflow.follow_distance"), std::string::npos);
+    EXPECT_NE(error({"inflow.follow_distance=-0.1"}).find("inflow.follow_distance"), std::string::npos);
+    EXPECT_NE(error({"inflow.mode=\"supercritical\"", "inflow.follow_distance=0.1"}).find("only with inflow.mode"),
+              std::string::npos);
+}

@@ -35,6 +35,7 @@ OpenChannelSpec spec(bool follow) {
     s.width = kWidth;
     s.followDepth = follow;
     s.followTime = 0.01;
+    s.followDistance = 0.1;
     return s;
 }
 
@@ -71,6 +72,27 @@ TEST(OpenChannel, SubcriticalBufferFollowsTheWaterAndCarriesTheDischarge) {
             EXPECT_DOUBLE_EQ(p.vel[i][0], oc.inflowVelocity());
         }
     EXPECT_GE(inBuffer, 4 * 16);
+}
+
+// Columns just released from a buffer deeper than the water downstream
+// stand taller than it until they collapse: the buffer follows the water
+// where it reads it, not the columns it has just released.
+TEST(OpenChannel, SubcriticalBufferFollowsTheWaterNotItsOwnColumns) {
+    auto followed = [](double followDistance) {
+        Particles p;
+        addWater(p, 4 * d, 10 * d, 0.095);  // released columns, 9.5 cm tall
+        addWater(p, 10 * d, 0.3, 0.07);     // the water downstream, 7 cm deep
+        OpenChannelSpec s = spec(true);
+        s.followDistance = followDistance;
+        OpenChannel oc(s, d);
+        oc.initialise(p);
+        for (int k = 0; k < 1000; ++k) oc.afterStep(p, 1e-4);
+        EXPECT_FALSE(oc.followedAtBound());
+        return oc.inflowDepth();
+    };
+    EXPECT_NEAR(followed(0.1), 0.07, 0.5 * d);
+    // Read at the buffer's end (the reading before session 21), it follows the columns.
+    EXPECT_NEAR(followed(0.0), 0.095, 0.5 * d);
 }
 
 TEST(OpenChannel, SubcriticalDepthSurvivesACheckpoint) {
