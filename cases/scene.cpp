@@ -75,6 +75,11 @@ void readCommon(const CaseReader& in, Scene& s) {
     if (!l.continuity && in.has("numerics.density_diffusion"))
         in.fail("numerics.density_diffusion", "applies only with numerics.density = \"continuity\"");
     l.diffusion = in.nonNegative("numerics.density_diffusion", l.diffusion);
+    if (!l.continuity && in.has("numerics.density_relaxation"))
+        in.fail("numerics.density_relaxation", "applies only with numerics.density = \"continuity\"");
+    l.relaxation = in.nonNegative("numerics.density_relaxation", l.relaxation);
+    if (l.relaxation > 0 && l.relaxation < 10 * f.dt)
+        in.fail("numerics.density_relaxation", "must be 0 (off) or at least 10 time steps");
     const std::string walls = in.text("numerics.wall_pressure", "eos");
     if (walls != "eos" && walls != "extrapolated")
         in.fail("numerics.wall_pressure", fmt::format("must be \"eos\" (the paper's) or \"extrapolated\" (got \"{}\")", walls));

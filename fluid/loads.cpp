@@ -17,7 +17,9 @@ namespace emps {
 // over water pairs only: the Laplacian of eq. 4 applied to the departure of
 // the density from hydrostatic, which diffuses the noise of a summed
 // density and leaves a still column's hydrostatic density alone. Then
-// P_i = c^2 (rho_i - rho0), clamped at 0 as eq. 9.
+// P_i = c^2 (rho_i - rho0), clamped at 0 as eq. 9. Optionally, away from
+// the free surface (n_i >= surfaceThreshold n0), rho_i relaxes over a time
+// tau towards rho0 n_i / n0.
 void Solver::continuityDensity() {
     const double dt = prm_.dt, rho0 = prm_.density, c2 = prm_.soundSpeed * prm_.soundSpeed;
     const double divScale = kDim / ref_.n0Grad;
@@ -30,6 +32,9 @@ void Solver::continuityDensity() {
     const Kind* kind = p_.kind.data();
     double* dr = p_.densityChange.data();
     const GradWeights gw = gradWeights();
+    const double relax = prm_.loads.relaxation > 0 ? dt / prm_.loads.relaxation : 0.0, n0 = ref_.n0;
+    const double nSurface = prm_.aids.surfaceThreshold * n0;
+    const double* n = p_.numberDensity.data();
     loadSums_.run(
         pl_, loadTotals_, TwoSums::Zero(),
         [=](std::uint32_t i, std::uint32_t j, std::uint32_t s, TwoSums& ti, TwoSums& tj) {
@@ -48,6 +53,7 @@ void Solver::continuityDensity() {
             if (!isWater(kind[i])) return;
             const double div = (norm ? kDim / norm[i] : divScale) * t[0];
             dr[i] += dt * (-(rho0 + dr[i]) * div + diffScale * t[1]);
+            if (relax > 0 && n[i] >= nSurface) dr[i] += relax * (rho0 * (n[i] / n0 - 1.0) - dr[i]);
             p_.pressure[i] = std::max(0.0, c2 * dr[i]);
         });
 }

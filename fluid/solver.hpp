@@ -41,6 +41,11 @@ struct LoadOptions {
     // with a diffusive term of strength delta (delta-SPH kind).
     bool continuity = false;
     double diffusion = 0.1;  // delta
+    // Relaxation time (s; 0: off) of the carried density towards the one the
+    // particles' number density gives, away from the free surface: without
+    // it the carried density drifts from the particles' spacing in flowing
+    // water (docs/validation.md, "The carried density drifts").
+    double relaxation = 0;
     // Wall and block particles' pressure: their own equation of state (the
     // paper), or extrapolated from the fluid next to them.
     bool extrapolatedWalls = false;

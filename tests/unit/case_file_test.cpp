@@ -254,9 +254,10 @@ TEST(CaseFile, TooLargeOrTooCoarseCasesNameTheirRootCause) {
     }
 }
 
-// The subcritical buffer reads the depth it follows over the upstream bed,
-// and its keys belong to the subcritical mode only.
-TEST(CaseFile, SubcriticalFollowDistanceLiesOverTheUpstreamBed) {
+// The single-block channel's keys: the subcritical buffer reads the depth it
+// follows over the upstream bed, its keys belong to the subcritical mode
+// only, and the carried density's relaxation to the continuity density.
+TEST(CaseFile, CriticalBlockChannelKeysAreChecked) {
     const std::string path = std::string(EMPS_SOURCE_DIR) + "/cases/critical_block.toml";
     auto error = [&](const std::vector<std::string>& o) {
         try {
@@ -272,4 +273,8 @@ TEST(CaseFile, SubcriticalFollowDistanceLiesOverTheUpstreamBed) {
     EXPECT_NE(error({"inflow.follow_distance=-0.1"}).find("inflow.follow_distance"), std::string::npos);
     EXPECT_NE(error({"inflow.mode=\"supercritical\"", "inflow.follow_distance=0.1"}).find("only with inflow.mode"),
               std::string::npos);
+    // The carried density's relaxation: with that density only, and slow against a step.
+    EXPECT_NE(error({"numerics.density_relaxation=1e-4"}).find("at least 10 time steps"), std::string::npos);
+    EXPECT_NE(error({"numerics.density=\"summation\""}).find("numerics.density_relaxation"), std::string::npos);
+    EXPECT_EQ(error({"numerics.density_relaxation=0"}), "");
 }
