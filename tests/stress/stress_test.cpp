@@ -84,7 +84,7 @@ TEST(Stress, DropJetDoubledInflow) {
 // Read at its own end, it rose to 24 cm over a 15-17 cm pool by 3 s and fed
 // a fall of water into it (docs/validation.md). The buffer's depth is whole
 // layers (half a spacing off) and follows the water's fluctuating depth over
-// 0.5 s: 2 d of the mean surface (the 8 s run gives 0.17 against 0.172 m).
+// 0.5 s: 2 d of the mean surface (measured: 0.160 against 0.163 m).
 TEST(StressShort, SubcriticalInflowFollowsTheWaterDownstream) {
     const double d = 0.01;
     const RunResult r = cases_test::runCase("critical_block.toml",
