@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "sim/simulation.hpp"
 #include "support.hpp"
 
 using namespace emps;
@@ -79,37 +80,61 @@ TEST(Stress, DropJetDoubledInflow) {
 }
 
 // The subcritical inflow of cases/critical_block.toml at d = 1 cm, at the
-// velocity whose run blew up in session 20 (0.3417 m/s, Fr 0.28): the
-// buffer's depth must follow the water downstream, not its own columns.
-// Read at its own end, it rose to 24 cm over a 15-17 cm pool by 3 s and fed
-// a fall of water into it (docs/validation.md). The buffer's depth is whole
-// layers (half a spacing off) and follows the water's fluctuating depth over
-// 0.5 s: 2 d of the mean surface (measured: 0.160 against 0.163 m).
+// velocity whose run blew up in session 20 (0.3417 m/s, Fr 0.28).
+// - The buffer's depth must follow the water downstream, not its own
+//   columns. Read at its own end, it rose to 24 cm over a 15-17 cm pool by
+//   3 s and fed a fall of water into it (docs/validation.md). The buffer's
+//   depth is whole layers (half a spacing off) and follows the water's
+//   fluctuating depth over 0.5 s: 2 d of the mean surface (measured: 0.160
+//   against 0.163 m).
+// - The water the buffer feeds in must keep its volume: without the case's
+//   density relaxation the carried density lets it settle into a packing
+//   that holds 13-15% more particles per area than the lattice by 3-6 s
+//   (1.145 here at 6 s; also at d = 5 mm); the summed density keeps it
+//   within 2%, the relaxation here at 0.998. 5% allowed.
 TEST(StressShort, SubcriticalInflowFollowsTheWaterDownstream) {
-    const double d = 0.01;
-    const RunResult r = cases_test::runCase("critical_block.toml",
-                                            {"particles.spacing=0.01", "time.dt=2e-4", "inflow.velocity=0.341667",
-                                             "diagnostics.average_window=3", "time.output_interval=0.25"},
-                                            6.0);
-    ASSERT_EQ(r.status, "ok");
-    EXPECT_FALSE(r.summary["inflow_depth_at_bound"].get<bool>());
+    const double d = 0.01, end = 6.0;
+    const Scene scene = buildScene(loadCaseTable(
+        cases_test::casePath("critical_block.toml"),
+        {"particles.spacing=0.01", "time.dt=2e-4", "inflow.velocity=0.341667", "diagnostics.average_window=3"}));
+    Simulation sim(scene, end);
+    // The blocks' and the diagnostics' records every 0.1 s, as a run writes them.
+    while (sim.time() < end - 1e-9) {
+        sim.step();
+        ASSERT_FALSE(sim.check().has_value()) << "at t = " << sim.time();
+        if (sim.steps() % 500 == 0) sim.record();
+    }
+    nlohmann::json summary;
+    std::map<std::string, Series> series;
+    std::vector<NamedArray> arrays;
+    sim.finish(summary, series, arrays);
+    EXPECT_FALSE(summary["inflow_depth_at_bound"].get<bool>());
     // The mean surface where the buffer reads it (15 cm past its end at
     // x = -0.26 m), and over the 7 cm past the buffer where a fall would
     // stand. The bin at the buffer's end is left out: the water stands up to
     // 4 cm higher there, with either reading (docs/validation.md).
     double reach = 0, n = 0, highest = 0;
-    for (const auto& pt : r.summary["surface_profile"]) {
+    for (const auto& pt : summary["surface_profile"]) {
         const double x = pt[0].get<double>(), z = pt[1].get<double>();
         if (x > -0.16 && x < -0.10) reach += z, n += 1;
         if (x > -0.25 && x < -0.18) highest = std::max(highest, z);
     }
     ASSERT_GT(n, 0);
     reach /= n;
-    const double buffer = r.summary["inflow_depth"].get<double>();
-    std::printf("inflow depth %.3f m, mean surface at x = -0.16 to -0.10 m %.4f m, highest over -0.25 to -0.18 m %.4f m\n",
-                buffer, reach, highest);
+    const double buffer = summary["inflow_depth"].get<double>();
+    // Fluid particles per d^2 under water, over x = 0-0.5 m, z = 2-10 cm.
+    const Particles& p = sim.particles();
+    long inBox = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::Fluid && p.pos[i][0] > 0 && p.pos[i][0] < 0.5 && p.pos[i][kUp] > 0.02 && p.pos[i][kUp] < 0.10)
+            ++inBox;
+    const double packing = inBox * d * d / (0.5 * 0.08);
+    std::printf("inflow depth %.3f m, mean surface at x = -0.16 to -0.10 m %.4f m, highest over -0.25 to -0.18 m %.4f m, "
+                "packing %.3f\n",
+                buffer, reach, highest, packing);
     EXPECT_NEAR(buffer, reach, 2 * d);
     EXPECT_LT(highest, reach + 2 * d);
+    EXPECT_NEAR(packing, 1.0, 0.05);
 }
 
 // The map of docs/stability.md: the dam break with an obstacle at d = 1 cm
