@@ -27,6 +27,10 @@ void OpenChannel::setFollowedDepth(double depth) {
     velocity_ = spec_.depth * spec_.velocity / (layers_ * d_);
 }
 
+// The followed depth's bounds, in stated depths: against a disturbance at
+// the reading section.
+constexpr double kFollowedMin = 0.5, kFollowedMax = 2.0;
+
 // Subcritical inflow: the depth of the water followDistance past the
 // buffer's end, relaxed. Read right at the buffer's end, the depth would be
 // that of the columns the buffer has just released: the buffer would follow
@@ -35,14 +39,12 @@ void OpenChannel::setFollowedDepth(double depth) {
 void OpenChannel::follow(const Particles& p, double dt) {
     const double bufferEnd = spec_.inletX + spec_.bufferLayers * d_;
     const double h = depthAt(p, bufferEnd + std::max(spec_.followDistance, 1.5 * d_), d_, spec_.width);
-    // Within half and twice the stated depth, a bound against a disturbance
-    // at the reading section.
-    setFollowedDepth(std::clamp(followed_ + std::min(1.0, dt / spec_.followTime) * (h - followed_), 0.5 * spec_.depth,
-                           2.0 * spec_.depth));
+    setFollowedDepth(std::clamp(followed_ + std::min(1.0, dt / spec_.followTime) * (h - followed_),
+                                kFollowedMin * spec_.depth, kFollowedMax * spec_.depth));
 }
 
 bool OpenChannel::followedAtBound() const {
-    return spec_.followDepth && (followed_ <= 0.5 * spec_.depth || followed_ >= 2.0 * spec_.depth);
+    return spec_.followDepth && (followed_ <= kFollowedMin * spec_.depth || followed_ >= kFollowedMax * spec_.depth);
 }
 
 // A column of layers_ particles at x (3D: one across every lattice point of

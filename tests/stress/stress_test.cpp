@@ -98,11 +98,12 @@ TEST(StressShort, SubcriticalInflowFollowsTheWaterDownstream) {
         cases_test::casePath("critical_block.toml"),
         {"particles.spacing=0.01", "time.dt=2e-4", "inflow.velocity=0.341667", "diagnostics.average_window=3"}));
     Simulation sim(scene, end);
-    // The blocks' and the diagnostics' records every 0.1 s, as a run writes them.
+    // The blocks' and the diagnostics' records at the case's output times, as a run writes them.
+    const long outputEvery = std::lround(scene.outputInterval / scene.fluid.dt);
     while (sim.time() < end - 1e-9) {
         sim.step();
         ASSERT_FALSE(sim.check().has_value()) << "at t = " << sim.time();
-        if (sim.steps() % 500 == 0) sim.record();
+        if (sim.steps() % outputEvery == 0) sim.record();
     }
     nlohmann::json summary;
     std::map<std::string, Series> series;
