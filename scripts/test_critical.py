@@ -85,6 +85,37 @@ class Study(unittest.TestCase):
                 critical_study.main([search, "--out", out])
 
 
+class ArmourStudy(unittest.TestCase):
+    """scripts/armour_study.py on a sweep written by hand: the blocks that
+    moved, the first of them, and the discharge, per run."""
+
+    def test_the_first_block_to_move_per_discharge(self):
+        import json
+        import tempfile
+        import armour_study
+
+        def block(i, x, moved_at=None, dislodged=False):
+            return {"id": i, "initial": [x, 0.01, 0.0], "size": [0.02, 0.02], "max_displacement": 0.05 if dislodged else
+                    (0.002 if moved_at else 1e-5), "first_motion_time": moved_at, "dislodged": dislodged}
+        with tempfile.TemporaryDirectory() as top:
+            runs = {"0.03": (0.024, [block(0, 0.1), block(1, 0.2), block(2, 0.3)]),
+                    "0.05": (0.040, [block(0, 0.1, 6.0), block(1, 0.2, 5.0, True), block(2, 0.3)])}
+            for v, (q, blocks) in runs.items():
+                os.makedirs(os.path.join(top, f"inflow.depth={v}"))
+                json.dump({"status": "ok", "discharge_in": q, "blocks": blocks},
+                          open(os.path.join(top, f"inflow.depth={v}", "summary.json"), "w"))
+            out = os.path.join(top, "study")
+            self.assertEqual(armour_study.main([top, "inflow.depth", "--out", out]), 0)
+            low, high = json.load(open(out + ".json"))
+            self.assertEqual((low["value"], low["moved"], low["first"]), (0.03, [], None))
+            self.assertEqual((high["discharge"], high["moved"], high["dislodged"]), (0.040, [1, 0], [1]))
+            self.assertEqual(high["first"]["x"], 0.2)
+            text = open(out + ".md").read()
+            self.assertIn("2 of 3", text)
+            self.assertIn("10.0-20.0", text)
+            self.assertTrue(os.path.exists(out + ".png"))
+
+
 @unittest.skipUnless(os.environ.get("EMPS_CLI"), "needs EMPS_CLI, the solver's command line (ctest sets it)")
 class CoarseStudy(unittest.TestCase):
     """The finder on real runs: block_dislodgement at d = 10 mm, the edge

@@ -84,6 +84,10 @@ set_tests_properties(Critical.SearchOnKnownOutcomes PROPERTIES LABELS unit ENVIR
 add_test(NAME Critical.StudyTable COMMAND /usr/bin/python3 -m unittest -v test_critical.Study
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
 set_tests_properties(Critical.StudyTable PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# The armour layer's study table (scripts/armour_study.py) on a sweep written by hand.
+add_test(NAME Critical.ArmourStudyTable COMMAND /usr/bin/python3 -m unittest -v test_critical.ArmourStudy
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
+set_tests_properties(Critical.ArmourStudyTable PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 # The finder on coarse runs of block_dislodgement (about 2 minutes), in the
 # default suite. The finder runs two processes at a time: PROCESSORS 2 keeps
 # ctest -j2 (./emps test) from starting another test beside it.
