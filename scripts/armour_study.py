@@ -52,18 +52,23 @@ def table(runs, key):
     return tabulate(rows, headers=head, tablefmt="github")
 
 
+FLOOR_MM = 1e-3  # displacements below it (a micrometre) drawn at it, on the log axis
+
+
 def figure(runs, key, path):
     fig, ax = plt.subplots(figsize=(8, 4))
+    mm = lambda b: max(FLOOR_MM, 1000 * b["max_displacement"])  # noqa: E731
     for r in runs:
         bs = sorted(r["blocks"], key=lambda b: b["x"])
         q = "" if r["discharge"] is None else f", q = {r['discharge']:.3f} m²/s"
-        line, = ax.plot([100 * b["x"] for b in bs], [1000 * b["max_displacement"] for b in bs], "-", lw=1,
+        line, = ax.plot([100 * b["x"] for b in bs], [mm(b) for b in bs], "-", lw=1,
                         label=f"{key} = {r['value']:g}{q}")
         moved = [b for b in bs if b["first_motion_time"] is not None]
-        ax.plot([100 * b["x"] for b in moved], [1000 * b["max_displacement"] for b in moved], "o",
+        ax.plot([100 * b["x"] for b in moved], [mm(b) for b in moved], "o",
                 color=line.get_color())
     ax.axhline(1.0, color="grey", ls=":", lw=1)
-    ax.set_yscale("symlog", linthresh=0.01)
+    ax.set_yscale("log")
+    ax.set_ylim(bottom=FLOOR_MM)
     ax.set_xlabel("block centre at the start, x (cm from the drop face)")
     ax.set_ylabel("largest displacement (mm)")
     ax.set_title("armour layer: blocks moved (dots: first motion, 1 mm, dotted line)", fontsize=9)
