@@ -41,7 +41,8 @@ def table(runs, key):
     rows = []
     for r in runs:
         f = r["first"]
-        first = "-" if f is None else f"{f['id']} (x = {100 * f['x']:.1f} cm, {100 * f['width']:.1f} cm, {f['first_motion_time']:.2f} s)"
+        first = "-" if f is None else (f"{f['id']} (x = {100 * f['x']:.1f} cm, {100 * f['width']:.1f} cm, "
+                                       f"{f['first_motion_time']:.2f} s)")
         where = sorted(100 * b["x"] for b in r["blocks"] if b["id"] in r["moved"])
         span = "-" if not where else f"{where[0]:.1f}-{where[-1]:.1f}"
         q = "-" if r["discharge"] is None else f"{r['discharge']:.4f}"
@@ -64,8 +65,7 @@ def figure(runs, key, path):
         line, = ax.plot([100 * b["x"] for b in bs], [mm(b) for b in bs], "-", lw=1,
                         label=f"{key} = {r['value']:g}{q}")
         moved = [b for b in bs if b["first_motion_time"] is not None]
-        ax.plot([100 * b["x"] for b in moved], [mm(b) for b in moved], "o",
-                color=line.get_color())
+        ax.plot([100 * b["x"] for b in moved], [mm(b) for b in moved], "o", color=line.get_color())
     ax.axhline(1.0, color="grey", ls=":", lw=1)
     ax.set_yscale("log")
     ax.set_ylim(bottom=FLOOR_MM)
