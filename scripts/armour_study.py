@@ -11,6 +11,7 @@ displacement along the bed, one line per run. Writes PREFIX.md, .json, .png.
 import argparse
 import json
 import os
+import sys
 
 import matplotlib
 
@@ -18,20 +19,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from tabulate import tabulate  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweep_table  # noqa: E402
+
 
 def runs_of(top, key):
+    """The runs of the sweep, each with its blocks (sweep_table.py reads them)."""
+    rows, _ = sweep_table.rows_of(top, key)
     runs = []
-    for d in os.listdir(top):
-        path = os.path.join(top, d, "summary.json")
-        if not d.startswith(key + "=") or not os.path.exists(path):
-            continue
-        with open(path) as f:
-            s = json.load(f)
-        blocks = [{"id": b["id"], "x": b["initial"][0], "width": b["size"][0],
-                   "max_displacement": b["max_displacement"], "first_motion_time": b["first_motion_time"],
-                   "dislodged": b["dislodged"]} for b in s.get("blocks", [])]
+    for value in dict.fromkeys(r[key] for r in rows):  # in the sweep table's order
+        mine = [r for r in rows if r[key] == value]
+        blocks = [{"id": r["block"], "x": r["x_m"], "width": r["width_m"], "max_displacement": r["max_displacement_m"],
+                   "first_motion_time": r["first_motion_s"], "dislodged": r["dislodged"]} for r in mine]
         moved = sorted((b for b in blocks if b["first_motion_time"] is not None), key=lambda b: b["first_motion_time"])
-        runs.append({"value": float(d.split("=", 1)[1]), "status": s["status"], "discharge": s.get("discharge_in"),
+        runs.append({"value": float(value), "status": mine[0]["status"], "discharge": mine[0]["discharge_in"],
                      "blocks": blocks, "moved": [b["id"] for b in moved],
                      "dislodged": [b["id"] for b in blocks if b["dislodged"]], "first": moved[0] if moved else None})
     return sorted(runs, key=lambda r: r["value"])

@@ -45,9 +45,12 @@ def rows_of(top, key):
             s = json.load(f)
         value = d.split("=", 1)[1]
         for b in s.get("blocks", []):
-            rows.append({key: value, "status": s["status"], "block": b["id"], "max_displacement_m": b["max_displacement"],
-                         "max_rotation_rad": b["max_rotation"], "first_motion_s": b["first_motion_time"],
-                         "dislodged": b["dislodged"], "isbash_c": b.get("isbash_c")})
+            # x_m, width_m and discharge_in (of the run) are for scripts/armour_study.py, not the table.
+            rows.append({key: value, "status": s["status"], "block": b["id"],
+                         "max_displacement_m": b["max_displacement"], "max_rotation_rad": b["max_rotation"],
+                         "first_motion_s": b["first_motion_time"],
+                         "dislodged": b["dislodged"], "isbash_c": b.get("isbash_c"), "x_m": b["initial"][0],
+                         "width_m": b["size"][0], "discharge_in": s.get("discharge_in")})
     numeric = all(number(r[key]) is not None for r in rows)
     rows.sort(key=lambda r: ((number(r[key]) if numeric else r[key]), r["block"]))
     return rows, numeric
@@ -56,7 +59,7 @@ def rows_of(top, key):
 def main(top, key):
     rows, numeric = rows_of(top, key)
     with open(os.path.join(top, "sweep.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=[key] + HEAD)
+        w = csv.DictWriter(f, fieldnames=[key] + HEAD, extrasaction="ignore")
         w.writeheader()
         w.writerows({k: ("" if v is None else v) for k, v in r.items()} for r in rows)
     shown = [[r[key], r["status"], r["block"], f"{r['max_displacement_m']:.4g}", f"{r['max_rotation_rad']:.3g}",

@@ -95,8 +95,9 @@ class ArmourStudy(unittest.TestCase):
         import armour_study
 
         def block(i, x, moved_at=None, dislodged=False):
-            return {"id": i, "initial": [x, 0.01, 0.0], "size": [0.02, 0.02], "max_displacement": 0.05 if dislodged else
-                    (0.002 if moved_at else 1e-5), "first_motion_time": moved_at, "dislodged": dislodged}
+            moved = 0.05 if dislodged else (0.002 if moved_at else 1e-5)
+            return {"id": i, "initial": [x, 0.01, 0.0], "size": [0.02, 0.02], "max_displacement": moved,
+                    "max_rotation": 0.0, "first_motion_time": moved_at, "dislodged": dislodged}
         with tempfile.TemporaryDirectory() as top:
             runs = {"0.03": (0.024, [block(0, 0.1), block(1, 0.2), block(2, 0.3)]),
                     "0.05": (0.040, [block(0, 0.1, 6.0), block(1, 0.2, 5.0, True), block(2, 0.3)])}
