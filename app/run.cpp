@@ -223,8 +223,8 @@ RunResult runScene(Scene& scene, const RunOptions& opt) {
     RunResult res;
     const double dt = scene.fluid.dt;
     const long totalSteps = static_cast<long>(std::llround(endTime / dt));
-    const long outputEvery = std::max(1L, static_cast<long>(std::llround(scene.outputInterval / dt)));
-    const long checkpointEvery = std::max(1L, static_cast<long>(std::llround(scene.checkpointInterval / dt)));
+    const long outputEvery = stepsPer(scene.outputInterval, dt);
+    const long checkpointEvery = stepsPer(scene.checkpointInterval, dt);
     if (!resumed) output();
     Progress progress(opt.progress, endTime, totalSteps);
     double particleSteps = 0.0;

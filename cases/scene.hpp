@@ -2,6 +2,8 @@
 // A case file turned into a scene: the common parameters, the geometry and
 // particles, and the optional parts that only some scenes have. Code asks
 // for a part (`if (scene.channel)`), never for the scene's type.
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -106,6 +108,9 @@ Scene buildScene(const toml::table& root);
 // The open space's extent across the flow (y), m: what the per-metre-of-width
 // quantities of a 3D scene divide by; 1 in 2D, whose quantities are per metre.
 inline double acrossWidth(const Scene& s) { return kDim == 3 ? s.geometry.open.hi[1] - s.geometry.open.lo[1] : 1.0; }
+// Steps from one sample (frame, checkpoint, probe, diagnostic) to the next:
+// the interval in steps of dt, at least one.
+inline long stepsPer(double interval, double dt) { return std::max(1L, static_cast<long>(std::llround(interval / dt))); }
 // Human-readable resolved parameters and derived numbers (./emps check).
 std::string describe(const Scene& s);
 // The blocks whose smallest side holds fewer than 8 particle spacings, as a

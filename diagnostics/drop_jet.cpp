@@ -28,7 +28,7 @@ DropJetDiagnostics::DropJetDiagnostics(const Scene& scene, double endTime)
     earlyStop_ = spec_.stopWhenSteady;
     steadyTol_ = spec_.steadyTolerance;
     windowStart_ = earlyStop_ ? std::numeric_limits<double>::infinity() : std::max(0.0, endTime - window_);
-    sampleEvery_ = std::max(1L, static_cast<long>(std::llround(spec_.sampleInterval / scene.fluid.dt)));
+    sampleEvery_ = stepsPer(spec_.sampleInterval, scene.fluid.dt);
     binX0_ = -ch_.upstreamLength;
     nBins_ = static_cast<int>(std::ceil((ch_.downstreamLength + ch_.upstreamLength) / binDx_));
     binBed_.resize(static_cast<std::size_t>(nBins_));

@@ -60,7 +60,7 @@ double probeLevel(const Particles& p, double x, double d, double across) {
 
 Probes::Probes(const std::vector<ProbeSpec>& specs, const Resolution& res, const FluidParams& fluid, double across)
     : specs_(specs), res_(res), across_(across), density_(fluid.density), gravity_(fluid.gravity), series_(specs.size()) {
-    for (const auto& s : specs_) every_.push_back(std::max(1L, std::lround(s.interval / fluid.dt)));
+    for (const auto& s : specs_) every_.push_back(stepsPer(s.interval, fluid.dt));
 }
 
 namespace {

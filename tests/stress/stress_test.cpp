@@ -99,7 +99,7 @@ TEST(StressShort, SubcriticalInflowFollowsTheWaterDownstream) {
         {"particles.spacing=0.01", "time.dt=2e-4", "inflow.velocity=0.341667", "diagnostics.average_window=3"}));
     Simulation sim(scene, end);
     // The blocks' and the diagnostics' records at the case's output times, as a run writes them.
-    const long outputEvery = std::lround(scene.outputInterval / scene.fluid.dt);
+    const long outputEvery = stepsPer(scene.outputInterval, scene.fluid.dt);
     while (sim.time() < end - 1e-9) {
         sim.step();
         ASSERT_FALSE(sim.check().has_value()) << "at t = " << sim.time();
