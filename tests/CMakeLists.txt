@@ -88,6 +88,10 @@ set_tests_properties(Critical.StudyTable PROPERTIES LABELS unit ENVIRONMENT PYTH
 add_test(NAME Critical.ArmourStudyTable COMMAND /usr/bin/python3 -m unittest -v test_critical.ArmourStudy
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
 set_tests_properties(Critical.ArmourStudyTable PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# A load cell's statistics (scripts/load_cell.py) on series known in advance.
+add_test(NAME LoadCell.StatisticsOfKnownSeries COMMAND /usr/bin/python3 -m unittest -v test_load_cell
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
+set_tests_properties(LoadCell.StatisticsOfKnownSeries PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 # The finder on coarse runs of block_dislodgement (about 2 minutes), in the
 # default suite. The finder runs two processes at a time: PROCESSORS 2 keeps
 # ctest -j2 (./emps test) from starting another test beside it.

@@ -154,7 +154,7 @@ TEST(HeldBlockLoads, ChannelThresholdLoadIsMostlyTheWatersSound) {
                 "above %.3f; raw std below 20 Hz %.2f N/m\n",
                 mean, std::sqrt(total), f[0] / total, f[1] / total, f[2] / total, std::sqrt(r[0]));
     // The sound band (20-100 Hz: session 12 showed its frequency to double with c) carries most of what
-    // moves the block: measured 0.96 here and 0.87 at 0.41 m/s.
+    // moves the block: measured 0.96 here and 0.86 at 0.41 m/s.
     EXPECT_GT(f[1] / total, 0.8);
     // The flow's own scales, below 20 Hz, are a fraction of the mean drag: measured 1.02 of 4.12 N/m
     // (1.39 of 8.94 at 0.41 m/s).
