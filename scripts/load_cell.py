@@ -53,6 +53,8 @@ def band_stds(x, dt, segment, edges=EDGES):
 def statistics(times, loads, t0, t1, tau, segment):
     """{component: {...}} of the series (times, loads[k] = [Fx, Fz]) over [t0, t1]."""
     times, loads = np.asarray(times, float), np.asarray(loads, float)
+    if len(times) < 2:
+        raise ValueError(f"the load cell has {len(times)} sample(s): too few for statistics")
     dt = (times[-1] - times[0]) / (len(times) - 1)
     inside = (times >= t0) & (times <= t1)
     if inside.sum() < 2:

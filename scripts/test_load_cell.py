@@ -47,6 +47,10 @@ class Statistics(unittest.TestCase):
         s = load_cell.statistics(t, x, 0.0, 4.0, 0.0, 1.0)["Fx"]
         self.assertEqual(s["filtered_std"], s["std"])
 
+    def test_a_series_of_one_sample_is_refused(self):
+        with self.assertRaisesRegex(ValueError, "the load cell has 1 sample"):
+            load_cell.statistics([0.1], [[1.0, 2.0]], 0.0, 1.0, 0.02, 1.0)
+
     def test_a_window_without_samples_is_refused(self):
         t, x = series([(1.0, 30.0)])
         with self.assertRaisesRegex(ValueError, "fewer than two samples in \\[5.0, 6.0\\] s"):

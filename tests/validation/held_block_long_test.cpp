@@ -24,23 +24,16 @@ struct Load {
     double mean, std, slowStd, fastFrequency;  // N/m, N/m, N/m, Hz
 };
 
-// One component of the load cell's series over [t0, t1], and its sampling interval.
-std::vector<double> component(const nlohmann::json& series, int c, double t0, double t1, double& dt) {
-    std::vector<double> t, x;
-    for (const auto& s : series)
-        if (s[0] >= t0 && s[0] <= t1) t.push_back(s[0]), x.push_back(s[1][c]);
-    dt = (t.back() - t.front()) / static_cast<double>(x.size() - 1);
-    return x;
-}
-
 // One component of the load cell's series over [t0, t1]: its mean and
 // standard deviation, the standard deviation of its 0.1 s running mean (the
 // flow's time scales) and the rate of up-crossings of what is left (the
 // frequency of the fast part).
-Load analyse(const nlohmann::json& series, int c, double t0, double t1) {
-    double dt = 0;
-    const std::vector<double> x = component(series, c, t0, t1, dt);
+Load analyse(const nlohmann::json& series, int component, double t0, double t1) {
+    std::vector<double> t, x;
+    for (const auto& s : series)
+        if (s[0] >= t0 && s[0] <= t1) t.push_back(s[0]), x.push_back(s[1][component]);
     const std::size_t n = x.size();
+    const double dt = (t.back() - t.front()) / (n - 1);
     const std::size_t k = static_cast<std::size_t>(std::lround(0.1 / dt)), h = k / 2;
     double mean = 0, var = 0;
     for (double v : x) mean += v / n;
@@ -141,12 +134,16 @@ TEST(HeldBlockLoads, FastFluctuationIsSoundItsFrequencyScalesWithTheSoundSpeed) 
 TEST(HeldBlockLoads, ChannelThresholdLoadIsMostlyTheWatersSound) {
     const nlohmann::json cell =
         loadCell("critical_block.toml", {"inflow.velocity=0.2556", "rigid.release_time=1000"}, 10.0);
-    double dt = 0;
-    const std::vector<double> raw = component(cell, 0, 6.0, 10.0, dt);
-    const double a = 1.0 - std::exp(-dt / 0.02);
-    std::vector<double> filtered(raw.size());
-    double y = raw.front(), mean = 0;
-    for (std::size_t k = 0; k < raw.size(); ++k) y += a * (raw[k] - y), filtered[k] = y, mean += raw[k] / raw.size();
+    // Filtered from the run's start, as the coupling does, then cut to the window.
+    const double dt = cell[1][0].get<double>() - cell[0][0].get<double>(), a = 1.0 - std::exp(-dt / 0.02);
+    std::vector<double> raw, filtered;
+    double y = cell[0][1][0], mean = 0;
+    for (const auto& sample : cell) {
+        const double t = sample[0], x = sample[1][0];
+        y += a * (x - y);
+        if (t >= 6.0 && t <= 10.0) raw.push_back(x), filtered.push_back(y), mean += x;
+    }
+    mean /= static_cast<double>(raw.size());
     const std::vector<double> edges = {0.0, 20.0, 100.0, 1e9};
     const std::vector<double> f = bandVariances(filtered, dt, 1.0, edges), r = bandVariances(raw, dt, 1.0, edges);
     const double total = f[0] + f[1] + f[2];
