@@ -10,7 +10,15 @@ usage: bench_error.py CLI OUTDIR [--quick]
 References: the still tank against rho g H; the dam-break front against
 Martin & Moyce (1952) (tests/data), mean |Z - Z_MM| / Z_MM over their
 points with 0.5 < T < 3; the drop jet against the paper's tailwater
-11.27 cm (|h / 11.27 cm - 1|, after 10 s).
+11.27 cm (|h / 11.27 cm - 1|, after 10 s); the dam-break impact's wall
+probe P1 against Buchner (2002) (tests/data), mean |p - p_B| / (rho g H)
+over t sqrt(g/H) = 2.4-5.2, as issue 16's criterion.
+
+Beside the paper's scheme, the load options that the block cases use
+(issue 16: "load options" = continuity density, wall pressure
+extrapolated from the water, renormalized gradient, Wendland's gradient
+weight, the collision model) on the still tank, the dam break and the
+impact: what the load-accurate configuration costs and what it buys.
 """
 import argparse
 import csv
@@ -27,6 +35,9 @@ from tabulate import tabulate  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 C = 15.0  # m/s, the cases' sound speed; dt = courant * d / c
+# The configuration of the block cases (cases/towed_block.toml, cases/critical_block.toml but its relaxation).
+LOAD_OPTIONS = ["numerics.density=continuity", "numerics.wall_pressure=extrapolated", "numerics.gradient=renormalized",
+                "numerics.gradient_weight=wendland", "stability.collision=true"]
 
 
 def cases(quick):
@@ -38,13 +49,24 @@ def cases(quick):
         out.append(("hydrostatic", f"d={d*1000:g}mm", [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}"], None))
     for opt, sets in (("c=30", ["fluid.sound_speed=30", f"time.dt={0.3*0.01/30:.6g}"]),
                       ("courant=0.2", [f"time.dt={0.2*0.01/C:.6g}"]),
-                      ("collision", ["stability.collision=true"]), ("shifting", ["stability.shifting=true"])):
+                      ("collision", ["stability.collision=true"]), ("shifting", ["stability.shifting=true"]),
+                      ("load options", LOAD_OPTIONS)):
         out.append(("hydrostatic", f"d=10mm {opt}", ["particles.spacing=0.01", f"time.dt={0.3*0.01/C:.6g}"] + sets, None))
+    out.append(("hydrostatic", "d=5mm load options", ["particles.spacing=0.005", f"time.dt={0.3*0.005/C:.6g}"] + LOAD_OPTIONS,
+                None))
     for d in dam:
         out.append(("dam_break", f"d={d*1000:g}mm", [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}"], None))
     for opt, sets in (("c=30", ["fluid.sound_speed=30", f"time.dt={0.3*0.005/30:.6g}"]),
-                      ("collision", ["stability.collision=true"]), ("shifting", ["stability.shifting=true"])):
+                      ("collision", ["stability.collision=true"]), ("shifting", ["stability.shifting=true"]),
+                      ("load options", LOAD_OPTIONS)):
         out.append(("dam_break", f"d=5mm {opt}", ["particles.spacing=0.005", f"time.dt={0.3*0.005/C:.6g}"] + sets, None))
+    # The impact at c = 25 m/s as shipped (H/d = 80, d = 7.5 mm) and at H/d = 40, for both schemes (H/d = 160
+    # would take a quarter of an hour: docs/validation.md has it).
+    for scheme, sets in (("paper", []), ("load options", LOAD_OPTIONS)):
+        for hd in (40, 80):
+            d = 0.6 / hd
+            out.append(("dam_break_impact", f"H/d={hd} {scheme}",
+                        [f"particles.spacing={d:g}", f"time.dt={0.3*d/25:.6g}"] + sets, None))
     for d in jet:
         out.append(("drop_jet", f"d={d*1000:g}mm",
                     [f"particles.spacing={d}", f"time.dt={0.3*d/C:.6g}", "diagnostics.average_window=3",
@@ -57,7 +79,25 @@ def martin_moyce():
         return [(float(r["T"]), float(r["Z"])) for r in csv.DictReader(line for line in f if not line.startswith("#"))]
 
 
+def buchner():
+    with open(os.path.join(ROOT, "tests", "data", "buchner2002_P1.csv"), newline="") as f:
+        return [(float(r["time"]), float(r["P1"])) for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+
+
+def interpolate(series, t):
+    for (t0, v0), (t1, v1) in zip(series, series[1:]):
+        if t0 <= t <= t1:
+            return v0 + (t - t0) / (t1 - t0) * (v1 - v0) if t1 > t0 else v0
+    raise ValueError(f"t = {t} outside the run's series")
+
+
 def error(scene, s):
+    if scene == "dam_break_impact":
+        H, g, rho = 0.6, 9.81, 1000.0
+        p1 = next(p for p in s["probes"] if p["name"] == "P1")["series"]
+        scaled = [(t * math.sqrt(g / H), p / (rho * g * H)) for t, p in p1]
+        errs = [abs(interpolate(scaled, t) - p) for t, p in buchner() if 2.4 <= t <= 5.2]
+        return sum(errs) / len(errs), "P1: mean |p - p_B| / rho g H"
     if scene == "hydrostatic":
         return abs(s["bottom_pressure"] / s["bottom_pressure_expected"] - 1), "|p_bed / rho g H - 1|"
     if scene == "dam_break":
@@ -76,6 +116,13 @@ def error(scene, s):
                     break
         return sum(errs) / len(errs), "mean |Z - Z_MM| / Z_MM"
     return abs(s["tailwater_depth"] / 0.1127 - 1), "|h_tail / 11.27 cm - 1|"
+
+
+def colour(config):
+    """Resolutions of the paper's scheme blue, the load options green, other options orange."""
+    if "load options" in config:
+        return "tab:green"
+    return "tab:blue" if " " not in config or config.endswith(" paper") else "tab:orange"
 
 
 def pareto(points):
@@ -97,7 +144,7 @@ def main():
     results = []
     for scene, label, sets, end in cases(args.quick):
         case = os.path.join(ROOT, "cases", scene + ".toml")
-        run_dir = os.path.join(args.outdir, scene + "_" + label.replace(" ", "_").replace("=", ""))
+        run_dir = os.path.join(args.outdir, scene + "_" + label.replace(" ", "_").replace("=", "").replace("/", ""))
         cmd = [args.cli, "run", case, "--out", run_dir, "--quiet"]
         for s in sets:
             cmd += ["--set", s]
@@ -126,7 +173,7 @@ def main():
         results.append(row)
         print(f"{scene:12s} {label:18s} {row['wall']:8.1f} s  error {err:.4f}", flush=True)
     json.dump(results, open(os.path.join(args.outdir, "bench_error.json"), "w"), indent=1)
-    scenes = sorted({r["scene"] for r in results}, key=["hydrostatic", "dam_break", "drop_jet"].index)
+    scenes = sorted({r["scene"] for r in results}, key=["hydrostatic", "dam_break", "dam_break_impact", "drop_jet"].index)
     table = []
     for sc in scenes:
         pts = [r for r in results if r["scene"] == sc]
@@ -143,7 +190,7 @@ def main():
         pts = [r for r in results if r["scene"] == sc]
         front = pareto(pts)
         for r in pts:
-            ax.scatter(r["wall"], max(r["error"], 1e-5), color="tab:blue" if "mm " not in r["config"] else "tab:orange")
+            ax.scatter(r["wall"], max(r["error"], 1e-5), color=colour(r["config"]))
             ax.annotate(r["config"], (r["wall"], max(r["error"], 1e-5)), fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.plot([r["wall"] for r in front], [max(r["error"], 1e-5) for r in front], "k--", lw=1, label="Pareto front")
         ax.set_xscale("log")
