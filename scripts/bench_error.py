@@ -171,7 +171,7 @@ def main():
         if scene == "drop_jet":
             row["balance"] = abs(summary["discharge_out"] / summary["discharge_in"] - 1)
         results.append(row)
-        print(f"{scene:12s} {label:18s} {row['wall']:8.1f} s  error {err:.4f}", flush=True)
+        print(f"{scene:16s} {label:20s} {row['wall']:8.1f} s  error {err:.4f}", flush=True)
     json.dump(results, open(os.path.join(args.outdir, "bench_error.json"), "w"), indent=1)
     scenes = sorted({r["scene"] for r in results}, key=["hydrostatic", "dam_break", "dam_break_impact", "drop_jet"].index)
     table = []
