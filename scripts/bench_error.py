@@ -35,7 +35,7 @@ from tabulate import tabulate  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 C = 15.0  # m/s, the cases' sound speed; dt = courant * d / c
-# The configuration of the block cases (cases/towed_block.toml, cases/critical_block.toml but its relaxation).
+# The block cases' configuration, as cases/towed_block.toml has it (cases/critical_block.toml adds the density relaxation).
 LOAD_OPTIONS = ["numerics.density=continuity", "numerics.wall_pressure=extrapolated", "numerics.gradient=renormalized",
                 "numerics.gradient_weight=wendland", "stability.collision=true"]
 
@@ -65,7 +65,7 @@ def cases(quick):
     for scheme, sets in (("paper", []), ("load options", LOAD_OPTIONS)):
         for hd in (40, 80):
             d = 0.6 / hd
-            out.append(("dam_break_impact", f"H/d={hd} {scheme}",
+            out.append(("dam_break_impact", f"H/d={hd} {scheme}",  # c = 25 m/s, the case's
                         [f"particles.spacing={d:g}", f"time.dt={0.3*d/25:.6g}"] + sets, None))
     for d in jet:
         out.append(("drop_jet", f"d={d*1000:g}mm",
