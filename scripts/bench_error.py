@@ -35,7 +35,8 @@ from tabulate import tabulate  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 C = 15.0  # m/s, the cases' sound speed; dt = courant * d / c
-# The block cases' configuration, as cases/towed_block.toml has it (cases/critical_block.toml adds the density relaxation).
+# The block cases' configuration, as cases/towed_block.toml has it
+# (cases/critical_block.toml adds the density relaxation).
 LOAD_OPTIONS = ["numerics.density=continuity", "numerics.wall_pressure=extrapolated", "numerics.gradient=renormalized",
                 "numerics.gradient_weight=wendland", "stability.collision=true"]
 
