@@ -21,7 +21,6 @@ weight, the collision model) on the still tank, the dam break and the
 impact: what the load-accurate configuration costs and what it buys.
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -30,8 +29,12 @@ import sys
 
 import matplotlib
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 from tabulate import tabulate  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_run import DATA, read_csv  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 C = 15.0  # m/s, the cases' sound speed; dt = courant * d / c
@@ -76,29 +79,18 @@ def cases(quick):
 
 
 def martin_moyce():
-    with open(os.path.join(ROOT, "tests", "data", "martin_moyce_1952_n2.csv"), newline="") as f:
-        return [(float(r["T"]), float(r["Z"])) for r in csv.DictReader(line for line in f if not line.startswith("#"))]
-
-
-def buchner():
-    with open(os.path.join(ROOT, "tests", "data", "buchner2002_P1.csv"), newline="") as f:
-        return [(float(r["time"]), float(r["P1"])) for r in csv.DictReader(line for line in f if not line.startswith("#"))]
-
-
-def interpolate(series, t):
-    for (t0, v0), (t1, v1) in zip(series, series[1:]):
-        if t0 <= t <= t1:
-            return v0 + (t - t0) / (t1 - t0) * (v1 - v0) if t1 > t0 else v0
-    raise ValueError(f"t = {t} outside the run's series")
+    ref = read_csv(os.path.join(DATA, "martin_moyce_1952_n2.csv"))
+    return list(zip(ref["T"], ref["Z"]))
 
 
 def error(scene, s):
     if scene == "dam_break_impact":
         H, g, rho = 0.6, 9.81, 1000.0
-        p1 = next(p for p in s["probes"] if p["name"] == "P1")["series"]
-        scaled = [(t * math.sqrt(g / H), p / (rho * g * H)) for t, p in p1]
-        errs = [abs(interpolate(scaled, t) - p) for t, p in buchner() if 2.4 <= t <= 5.2]
-        return sum(errs) / len(errs), "P1: mean |p - p_B| / rho g H"
+        p1 = np.array(next(p for p in s["probes"] if p["name"] == "P1")["series"])
+        ref = read_csv(os.path.join(DATA, "buchner2002_P1.csv"))
+        window = (ref["time"] >= 2.4) & (ref["time"] <= 5.2)
+        run = np.interp(ref["time"][window], p1[:, 0] * math.sqrt(g / H), p1[:, 1] / (rho * g * H))
+        return float(np.mean(np.abs(run - ref["P1"][window]))), "P1: mean |p - p_B| / rho g H"
     if scene == "hydrostatic":
         return abs(s["bottom_pressure"] / s["bottom_pressure_expected"] - 1), "|p_bed / rho g H - 1|"
     if scene == "dam_break":
