@@ -66,6 +66,12 @@ void readCommon(const CaseReader& in, Scene& s) {
     f.soundSpeed = in.positive("fluid.sound_speed");
     f.gravity = in.vec("gravity");
     f.skin = in.nonNegative("numerics.neighbour_skin", f.skin);
+    // A skin below the slowest particles' default is every particle's.
+    f.minSkin = in.nonNegative("numerics.neighbour_min_skin", std::min(f.minSkin, f.skin));
+    if (f.minSkin > f.skin)
+        in.fail("numerics.neighbour_min_skin", fmt::format("the slowest particles' skin must not exceed "
+                                                           "numerics.neighbour_skin ({:g}), the fastest's", f.skin));
+    f.skinLead = in.positive("numerics.neighbour_skin_lead", f.skinLead);
     f.skipDryWalls = in.flag("numerics.skip_dry_walls", f.skipDryWalls);
     auto& l = f.loads;
     const std::string density = in.text("numerics.density", "summation");

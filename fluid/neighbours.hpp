@@ -70,7 +70,7 @@ struct PairList {
 // the partners of i are then the particles after i in its own cell and in the
 // cells after it, and the search looks only there.
 void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
-                double radius, PairList& out);
+                double radius, const std::vector<double>& reach, PairList& out);
 
 // After particles were removed (newIndex[k] the new index of old particle k,
 // kGone for the removed, the others in their old order): drops the removed

@@ -24,7 +24,8 @@ Solver::Solver(const FluidParams& params, Particles particles, const Box& domain
         grid_.cells[a] = static_cast<int>(std::ceil((domain_.hi[a] - domain_.lo[a]) / grid_.cell)) + 2;
 }
 
-void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
+void Solver::buildLists(const SearchState* given) {
+    const std::vector<std::uint8_t>* givenNeeds = given && given->needs.size() == p_.size() ? &given->needs : nullptr;
     const std::size_t n = p_.size();
     // Sorted by cell at every search: each particle's partners are then a few
     // contiguous runs of memory ahead of it (cache locality; a half-pair search).
@@ -78,7 +79,14 @@ void Solver::buildLists(const std::vector<std::uint8_t>* givenNeeds) {
             built_.kind[i] = k;
         }
     }
-    buildPairs(cells_, p_.pos, needs_, grid_.cell, pl_);
+    if (given && given->reach.size() == p_.size()) {
+        reach_ = given->reach;
+        reach2_.resize(reach_.size());
+        std::transform(reach_.begin(), reach_.end(), reach2_.begin(), [](double h) { return h * h; });
+    } else {
+        setReach();
+    }
+    buildPairs(cells_, p_.pos, needs_, re_, reach_, pl_);
     ++rebuilds_;
 }
 
@@ -102,19 +110,19 @@ bool Solver::reusePairs() {
     // Unless someone else has had the particles, they are those of the search
     // in the same roles, and the correction has measured their distance
     // from it: no pass, and so no fork and join.
-    if (!edited_ && endShift_ >= 0.0) return !pastHalfSkin(endShift_);
+    if (!edited_ && endKnown_) return !pastHalfSkin(endShift_);
     const std::size_t n = p_.size();
     if (n < built_.id.size() && !dropRemoved()) return false;
     if (built_.id.size() != n) return false;
     bool same = true, sameKinds = true;
-    double m2 = 0.0;
+    double m2 = -kHuge;
 #pragma omp parallel for schedule(static) reduction(&& : same, sameKinds) reduction(max : m2)
     for (std::size_t i = 0; i < n; ++i) {
         same = same && built_.id[i] == p_.id[i] && sameRole(built_.kind[i], p_.kind[i]);
         sameKinds = sameKinds && built_.kind[i] == p_.kind[i];
-        m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm());
+        m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm() - reach2_[i]);
     }
-    if (!same || pastHalfSkin(std::sqrt(m2))) return false;
+    if (!same || pastHalfSkin(m2)) return false;
     if (!sameKinds) adoptKinds();
     return true;
 }
@@ -152,7 +160,9 @@ bool Solver::dropRemoved() {
             for (std::size_t k = first; k < old; ++k)
                 if (newIndex_[k] != kGone) field[newIndex_[k]] = field[k];
         },
-        built_.pos, built_.id, built_.kind, needs_, fluid_);
+        built_.pos, built_.id, built_.kind, needs_, fluid_, reach_, reach2_);
+    reach_.resize(n);
+    reach2_.resize(n);
     built_.pos.resize(n);
     built_.id.resize(n);
     built_.kind.resize(n);
@@ -163,22 +173,41 @@ bool Solver::dropRemoved() {
     return true;
 }
 
+// Each particle's allowance (FluidParams::skin), from its speed at the
+// search and the fastest one's in the last prediction.
+void Solver::setReach() {
+    const std::size_t n = p_.size();
+    reach_.resize(n);
+    reach2_.resize(n);
+    const double hMax = 0.5 * prm_.skin * re_, hMin = 0.5 * prm_.minSkin * re_;
+    const double per = lastSpeed_ > 0.0 ? prm_.skinLead * hMax / lastSpeed_ : 0.0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double h = prm_.minSkin < prm_.skin ? std::clamp(per * p_.vel[i].norm(), hMin, hMax) : hMax;
+        reach_[i] = h;
+        reach2_[i] = h * h;
+    }
+}
+
 Solver::SearchState Solver::searchState() const {
-    if (!sameParticlesAsSearch()) return {};
-    return {built_.pos, needs_};
+    SearchState s;
+    s.speed = lastSpeed_;
+    if (sameParticlesAsSearch()) s.positions = built_.pos, s.needs = needs_, s.reach = reach_;
+    return s;
 }
 
 void Solver::resumePairs(const SearchState& search) {
+    lastSpeed_ = search.speed;
     if (search.positions.size() != p_.size()) return;  // none saved, or another particle set: the next step searches
     // The particles are still in the cell order of those positions, so the
     // search permutes nothing and finds the pairs that the run had. The needs
-    // of dry walls are those of the search: the fluid that wetted them may
-    // have left since (a compaction keeps the needs).
-    const bool given = search.needs.size() == p_.size();  // older checkpoints hold none
+    // of dry walls and the allowances are those of the search: the fluid that
+    // wetted them may have left since (a compaction keeps the needs), and
+    // the particles' speeds have changed (older checkpoints hold neither).
     std::vector<Vec> now = search.positions;
     p_.pos.swap(now);
     const long rebuilds = rebuilds_;
-    buildLists(given ? &search.needs : nullptr);
+    buildLists(&search);
     rebuilds_ = rebuilds;
     p_.pos.swap(now);
 }
@@ -203,7 +232,7 @@ void Solver::viscosityAndPredict() {
             p_.pos[i] += dt * p_.vel[i];
             m.speed2 = std::max(m.speed2, p_.vel[i].squaredNorm());
         }
-        m.shift2 = std::max(m.shift2, (p_.pos[i] - built_.pos[i]).squaredNorm());
+        m.shift2 = std::max(m.shift2, (p_.pos[i] - built_.pos[i]).squaredNorm() - reach2_[i]);
     };
     if (nu > 0.0) {
         const double mass = prm_.density * res_.volume;
@@ -234,7 +263,7 @@ Solver::Moves Solver::predictedMoves() const {
         all.shift2 = std::max(all.shift2, m.shift2);
     }
     // A square root per step, not per particle: the same value.
-    return {prm_.dt * std::sqrt(all.speed2), std::sqrt(all.shift2)};
+    return {prm_.dt * std::sqrt(all.speed2), all.shift2};
 }
 
 // Step 2: number density and pressure at r* (paper eqs. 8-10), for the
@@ -275,7 +304,7 @@ void Solver::pressureGradientAndCorrect() {
         }
         // Stored only when larger: a store every row would chain each row's
         // load to the last one's store.
-        const double d2 = (p_.pos[i] - built_.pos[i]).squaredNorm();
+        const double d2 = (p_.pos[i] - built_.pos[i]).squaredNorm() - reach2_[i];
         double& m = endMax_[static_cast<std::size_t>(thread)].shift2;
         if (d2 > m) m = d2;
     };
@@ -340,17 +369,19 @@ void Solver::step() {
         }
     }
     lastMaxMove_ = predictedMoves().step;
+    lastSpeed_ = lastMaxMove_ / prm_.dt;
     if (searchDue) {
         buildLists();
         densityAndPressure();
         pressureGradientAndCorrect();
     }
-    double m2 = 0.0;
+    double m2 = -kHuge;
     for (const MoveMax& m : endMax_) m2 = std::max(m2, m.shift2);
-    endShift_ = std::sqrt(m2);
+    endShift_ = m2;
+    endKnown_ = true;
     if (prm_.aids.collision) collide();
     if (prm_.aids.shifting) shift();
-    if (prm_.aids.collision || prm_.aids.shifting) endShift_ = -1.0;
+    if (prm_.aids.collision || prm_.aids.shifting) endKnown_ = false;
     edited_ = false;
     time_ += prm_.dt;
     ++steps_;

@@ -72,11 +72,19 @@ struct FluidParams {
     double viscosity = 0.0;       // nu, m^2/s
     double soundSpeed = 0.0;      // c, m/s
     Vec gravity = Vec::Zero();    // m/s^2
-    // Neighbour radius is r_e (1 + skin). The pairs are searched again only
-    // when a particle has moved more than skin r_e / 2 since the last search
-    // (or particles were added, removed or changed kind), so none within r_e
-    // is ever missed; a larger skin searches less often and sums more pairs.
-    double skin = 0.2;
+    // The pair {i, j} is listed when closer than r_e + h_i + h_j, h_i the
+    // particle's allowance: skin r_e / 2 for the fastest particle, less for
+    // the slower in proportion to their speed (so that each would cross its
+    // own in skinLead times the time the fastest takes), never below
+    // minSkin r_e / 2. The pairs are searched again only when a particle has
+    // moved farther than its allowance since the last search (or particles
+    // were added, removed or changed kind), so none within r_e is ever
+    // missed. The still water then lists few pairs beyond r_e, while the
+    // fastest particles keep a search interval of a few steps.
+    // minSkin = skin: one skin for all.
+    double skin = 0.25;
+    double minSkin = 0.05;
+    double skinLead = 1.2;
     // Wall and block particles with no fluid in the adjacent cells get no row
     // (their pressure is 0 either way); false gives every one a row (the plain scheme).
     bool skipDryWalls = true;
@@ -134,22 +142,27 @@ public:
     struct SearchState {
         std::vector<Vec> positions;
         std::vector<std::uint8_t> needs;  // which particles got rows
+        std::vector<double> reach;        // their allowances (m)
+        double speed = 0.0;               // the largest |u*| of the last step: the next search's allowances follow it
     };
     SearchState searchState() const;
     void resumePairs(const SearchState& search);
 
 private:
-    void buildLists(const std::vector<std::uint8_t>* givenNeeds = nullptr);
+    void buildLists(const SearchState* given = nullptr);
     bool sameParticlesAsSearch() const;
     // A particle this far from where it was at the search may have a partner
     // within r_e that the list lacks.
-    bool pastHalfSkin(double shift) const { return 2.0 * shift > prm_.skin * re_; }
+    // A particle has moved farther than its allowance since the search:
+    // excess is the largest |r - r_search|^2 - h^2 over the particles.
+    static bool pastHalfSkin(double excess) { return excess > 0.0; }
+    void setReach();
     bool reusePairs();
     bool dropRemoved();
     void adoptKinds();
     struct Moves {
         double step;         // largest |dt u*| of this prediction
-        double sinceSearch;  // largest distance from the position at the last search
+        double sinceSearch;  // largest |r - r_search|^2 - h^2 (pastHalfSkin)
     };
     void prepareSums();
     void viscosityAndPredict();
@@ -181,7 +194,7 @@ private:
     Grid grid_;
     CellList cells_;
     Particles sortSpare_;  // the fields' other buffers for the sort by cell
-    PairList pl_;  // radius r_e (1 + skin), built where built_ says
+    PairList pl_;  // radius r_e + h_i + h_j, built where built_ says
     struct Built {
         std::vector<Vec> pos;
         std::vector<std::int64_t> id;
@@ -194,16 +207,20 @@ private:
     std::vector<double> density_;
     std::vector<double> gradFactor_;  // by pair, with kStoredGradWeights (2D)
     std::vector<double> gradNorm_;  // N_i, with loads.renormalized
+    static constexpr double kHuge = 1e300;
     struct alignas(64) MoveMax {  // one per thread, a cache line each
-        double speed2 = 0.0, shift2 = 0.0;
+        double speed2 = 0.0, shift2 = -kHuge;
     };
     std::vector<MoveMax> moveMax_;
     std::vector<MoveMax> endMax_;  // the correction's: only shift2
     // Whether the particles were handed out for changes since the last
-    // step, and how far, at its end, they were from the search's positions
-    // (< 0: not known, the stability aids moved them after).
+    // step, and how far, at its end, they were past their allowances
+    // (endKnown_ false: not known, the stability aids moved them after).
     bool edited_ = true;
-    double endShift_ = -1.0;
+    double endShift_ = 0.0;
+    bool endKnown_ = false;
+    double lastSpeed_ = 0.0;  // largest |u*| of the last prediction
+    std::vector<double> reach_, reach2_;  // per particle: its allowance h and h^2
     std::vector<Vec> pairSum_;  // per-particle sums of the pair terms of the current operator
     std::vector<Vec> delta_;    // stability aids' velocity or position changes
     std::vector<Vec> force_;

@@ -44,6 +44,42 @@ TEST(Neighbours, HalfPairsMatchBruteForceOnRandomCloud) {
 }
 
 
+// With allowances h_i (the adaptive skin) the pair {i, j} is listed when
+// closer than radius + h_i + h_j: every such pair once, and no other.
+TEST(Neighbours, PairsWithAllowancesMatchBruteForce) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const std::size_t n = 3000;
+    cloud_test::Cloud c = cloud_test::randomCloud(n, rng, [](std::size_t i) { return i % 4 != 0; });
+    const double radius = cloud_test::radiusLike2D(0.025), hMax = 0.2 * radius;
+    CellList cl;
+    cl.build(cloud_test::unitSquareGrid(radius + 2 * hMax), c.pos);
+    std::vector<Vec> pos;
+    std::vector<std::uint8_t> needs;
+    std::vector<double> h;
+    for (std::uint32_t k : cl.sorted) pos.push_back(c.pos[k]), needs.push_back(c.needs[k]), h.push_back(hMax * u(rng));
+    h[0] = 0.0;  // a particle that cannot move
+    PairList pl;
+    buildPairs(cl, pos, needs, radius, h, pl);
+    std::size_t pairs = 0, beyondRadius = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::vector<std::uint32_t> brute;
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const double r = (pos[j] - pos[i]).norm();
+            if ((needs[i] || needs[j]) && r < radius + h[i] + h[j]) {
+                brute.push_back(static_cast<std::uint32_t>(j));
+                beyondRadius += r >= radius;
+            }
+        }
+        const std::vector<std::uint32_t> got(pl.index.begin() + pl.offset[i], pl.index.begin() + pl.offset[i + 1]);
+        ASSERT_EQ(got, brute) << "row " << i;
+        pairs += got.size();
+    }
+    EXPECT_GT(pairs, n);
+    EXPECT_GT(beyondRadius, pairs / 20);  // the allowances do list pairs beyond the radius
+}
+
+
 // Removing particles and compacting the list gives the list that a search of
 // the remaining particles at the same positions, with the same needs, builds:
 // the same rows, in the same order, cut into the same blocks.
