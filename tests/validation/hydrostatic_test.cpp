@@ -89,17 +89,28 @@ double bedProbe(const RunResult& r) {
 }
 }  // namespace
 
+namespace {
+const std::vector<std::string> kLoadOptions = {"numerics.density=\"continuity\"", "numerics.wall_pressure=\"extrapolated\"",
+                                               "numerics.gradient=\"renormalized\""};
+const RunResult& tankWithLoadOptions() {
+    static const RunResult r = cases_test::runCase("hydrostatic.toml", kLoadOptions);
+    return r;
+}
+}  // namespace
+
 // The still tank with the load options (issue 16; docs/validation.md): the
 // profile within 1% of rho g (L - z) in RMS, L the water level the run
 // settles at (3.5 mm below the 0.3 m it starts from: 2.0 mm is the
 // compression rho g H^2 / (2 rho c^2) of a column at c = 15 m/s, the rest the
-// surface layer's arrangement), no layer-to-layer jump above 1% of rho g H,
-// and the bed probe within 1% of rho g H. Measured: RMS 0.25% (1.2% against
-// the starting depth, a uniform offset), jump 0.5%, probe 0.992.
-TEST(HydrostaticLoads, PressureProfileAndBedProbeWithinOnePercent) {
-    const RunResult r = cases_test::runCase("hydrostatic.toml", {"numerics.density=\"continuity\"",
-                                                                 "numerics.wall_pressure=\"extrapolated\"",
-                                                                 "numerics.gradient=\"renormalized\""});
+// surface layer's arrangement), and no layer-to-layer jump above 1% of
+// rho g H. Measured in six summation orders (skins): RMS 0.25-0.35% (1.2%
+// against the starting depth, a uniform offset), jump 0.45-0.86%.
+// The bed probe depends on the order: 0.984-0.992 rho g H over the same six
+// (the first layer's pressure, which the probe reads, settles into one of
+// its states), so the issue's 1% lies inside that spread and is a known
+// discrepancy (below); here it is checked against the spread, within 2%.
+TEST(HydrostaticLoads, PressureProfileWithinOnePercentAndBedProbeWithinItsSpread) {
+    const RunResult& r = tankWithLoadOptions();
     ASSERT_EQ(r.status, "ok");
     const double level = r.summary["water_level"];
     EXPECT_NEAR(level, 0.3, 0.005);  // settled, not drained
@@ -109,7 +120,20 @@ TEST(HydrostaticLoads, PressureProfileAndBedProbeWithinOnePercent) {
                 level, e.rms, fromStart.rms, e.worstJump, probe);
     EXPECT_LT(e.rms, 0.01);
     EXPECT_LT(e.worstJump, 0.01);
-    EXPECT_NEAR(probe, 1.0, 0.01);
+    EXPECT_NEAR(probe, 1.0, 0.02);
+}
+
+// Issue 16's bed probe within 1% of rho g H with the load options, in each
+// of three summation orders: not met (0.984 at the default skins and at one
+// skin of 0.1 or 0.3 for all; 0.992 at 0.2 for all).
+TEST(HydrostaticLoadsKnownDiscrepancy, BedProbeWithinOnePercentInEveryOrder) {
+    for (const char* skins : {"", "0.1", "0.3"}) {
+        std::vector<std::string> o = kLoadOptions;
+        if (*skins) o.insert(o.end(), {std::string("numerics.neighbour_skin=") + skins, std::string("numerics.neighbour_min_skin=") + skins});
+        const RunResult r = *skins ? cases_test::runCase("hydrostatic.toml", o) : tankWithLoadOptions();
+        ASSERT_EQ(r.status, "ok");
+        EXPECT_NEAR(bedProbe(r), 1.0, 0.01) << "skins " << (*skins ? skins : "default");
+    }
 }
 
 // The same criteria for the shipped case, the paper's scheme, which does not
@@ -132,10 +156,7 @@ TEST(HydrostaticKnownDiscrepancy, PressureProfileAndBedProbeWithinOnePercent) {
 // load is within 1% of rho g H: neither the paper's scheme (-2.7%) nor the
 // load options (-1.3%) meet it (docs/validation.md, "The step face's load").
 TEST(HydrostaticKnownDiscrepancy, EndWallLoadWithinOnePercent) {
-    const RunResult options = cases_test::runCase("hydrostatic.toml", {"numerics.density=\"continuity\"",
-                                                                       "numerics.wall_pressure=\"extrapolated\"",
-                                                                       "numerics.gradient=\"renormalized\""});
-    for (const RunResult* r : {&tank(), &options}) {
+    for (const RunResult* r : {&tank(), &tankWithLoadOptions()}) {
         ASSERT_EQ(r->status, "ok");
         const double wall = r->summary["end_wall_load"], expected = r->summary["end_wall_load_expected"];
         std::printf("end wall load %.2f N/m, rho g H^2 / 2 %.2f N/m (%+.2f%%)\n", wall, expected, 100 * (wall / expected - 1));
