@@ -79,11 +79,11 @@ struct FluidParams {
     // minSkin r_e / 2. The pairs are searched again only when a particle has
     // moved farther than its allowance since the last search (or particles
     // were added, removed or changed kind), so none within r_e is ever
-    // missed. The still water then lists few pairs beyond r_e, while the
-    // fastest particles keep a search interval of a few steps.
-    // minSkin = skin: one skin for all.
-    double skin = 0.25;
-    double minSkin = 0.05;
+    // missed. minSkin = skin (the default): one skin for all. Below it,
+    // still water lists few pairs beyond r_e, while the fastest particles
+    // keep a search interval of a few steps (docs/benchmarks.md, "Session 26").
+    double skin = 0.2;
+    double minSkin = 0.2;
     double skinLead = 1.2;
     // Wall and block particles with no fluid in the adjacent cells get no row
     // (their pressure is 0 either way); false gives every one a row (the plain scheme).

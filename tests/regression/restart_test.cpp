@@ -24,6 +24,14 @@ const std::vector<std::string> kJet = {"particles.spacing=0.01", "time.dt=2e-4",
 
 TEST(Restart, StoppedAndResumedDropJetEqualsUninterrupted) { expectResumedEqualsWhole("jet", "drop_jet.toml", kJet, 0.5, 1.0); }
 
+// With per-particle skins the checkpoint also carries each particle's
+// allowance and the last step's largest speed, which the next search reads.
+TEST(Restart, StoppedAndResumedWithPerParticleSkinsEqualsUninterrupted) {
+    std::vector<std::string> o = kJet;
+    o.insert(o.end(), {"numerics.neighbour_skin=0.25", "numerics.neighbour_min_skin=0.05"});
+    expectResumedEqualsWhole("jet_skins", "drop_jet.toml", o, 0.5, 1.0);
+}
+
 // Frames and checkpoints written by the writer thread (the default) are the
 // ones the stepping thread writes: the same frames, index and checkpoint.
 TEST(Output, BackgroundWriterWritesWhatTheSteppingThreadWrites) {

@@ -68,19 +68,20 @@ TEST(Solver, ParticlesMovedBetweenStepsAreSearchedAgain) {
     s.step();
     EXPECT_EQ(s.neighbourRebuilds(), 1);  // at rest: the first search holds
     const double d = s.params().spacing;
-    s.editParticles().pos[1][0] += 0.3 * d;  // past the largest allowance (0.26 d)
+    s.editParticles().pos[1][0] += 0.3 * d;  // past half the skin (0.21 d)
     s.step();
     EXPECT_EQ(s.neighbourRebuilds(), 2);
-    s.editParticles().pos[1][0] += 0.03 * d;  // within a particle at rest's (0.0525 d)
+    s.editParticles().pos[1][0] += 0.1 * d;  // within it
     s.step();
     s.step();
     EXPECT_EQ(s.neighbourRebuilds(), 2);
 }
 
-// A particle's allowance follows its speed: one moving at 0.01 d a step gets
+// With per-particle skins (0.25 for the fastest, 0.05 for the still) a
+// particle's allowance follows its speed: one moving at 0.01 d a step gets
 // the largest skin at the first search that knows its speed, and then
-// searches every 26 steps; with the still particles' skin for all (0.05),
-// every 5 to 6.
+// searches every 26 steps; with the still particles' skin for all, every 5
+// to 6.
 TEST(Solver, FastParticlesGetTheLargestSkin) {
     auto rebuilds = [](double skin, double minSkin) {
         Solver s = twoParticles(Vec::Constant(0.3), Vec(Vec::Unit(0)));  // 1 m/s, far from the other
@@ -91,7 +92,6 @@ TEST(Solver, FastParticlesGetTheLargestSkin) {
         for (int k = 0; k < 40; ++k) t.step();
         return t.neighbourRebuilds();
     };
-    const FluidParams defaults;
-    EXPECT_EQ(rebuilds(defaults.skin, defaults.minSkin), 3);  // at the start, after 6 steps, after 27 more
-    EXPECT_GE(rebuilds(defaults.minSkin, defaults.minSkin), 6);
+    EXPECT_EQ(rebuilds(0.25, 0.05), 3);  // at the start, after 6 steps, after 27 more
+    EXPECT_GE(rebuilds(0.05, 0.05), 6);
 }

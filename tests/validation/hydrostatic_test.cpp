@@ -103,7 +103,8 @@ const RunResult& tankWithLoadOptions() {
 // settles at (3.5 mm below the 0.3 m it starts from: 2.0 mm is the
 // compression rho g H^2 / (2 rho c^2) of a column at c = 15 m/s, the rest the
 // surface layer's arrangement), and no layer-to-layer jump above 1% of
-// rho g H. Measured in six summation orders (skins): RMS 0.25-0.35% (1.2%
+// rho g H. Measured in six summation orders (one skin of 0.1, 0.2 or 0.3
+// for all, or three settings of per-particle skins): RMS 0.25-0.35% (1.2%
 // against the starting depth, a uniform offset), jump 0.45-0.86%.
 // The bed probe depends on the order: 0.984-0.992 rho g H over the same six
 // (the first layer's pressure, which the probe reads, settles into one of
@@ -124,8 +125,8 @@ TEST(HydrostaticLoads, PressureProfileWithinOnePercentAndBedProbeWithinItsSpread
 }
 
 // Issue 16's bed probe within 1% of rho g H with the load options, in each
-// of three summation orders: not met (0.984 at the default skins and at one
-// skin of 0.1 or 0.3 for all; 0.992 at 0.2 for all).
+// of three summation orders: not met (0.992 at the shipped skin 0.2, 0.984
+// at 0.1 and 0.3).
 TEST(HydrostaticLoadsKnownDiscrepancy, BedProbeWithinOnePercentInEveryOrder) {
     for (const char* skins : {"", "0.1", "0.3"}) {
         std::vector<std::string> o = kLoadOptions;
