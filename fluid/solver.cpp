@@ -91,8 +91,8 @@ void Solver::buildLists(const SearchState* given) {
 }
 
 // The pairs of the last search stay complete while no particle has moved more
-// than half the skin from where it was then (a pair closer than r_e now was
-// closer than r_e (1 + skin) then), and while the particles are the same ones
+// than its allowance h from where it was then (a pair closer than r_e now
+// was closer than r_e + h_i + h_j then), and while the particles are the same ones
 // with the same kinds (the open channel adds, removes and converts them).
 bool Solver::sameParticlesAsSearch() const { return built_.id == p_.id && built_.kind == p_.kind; }
 
@@ -110,7 +110,7 @@ bool Solver::reusePairs() {
     // Unless someone else has had the particles, they are those of the search
     // in the same roles, and the correction has measured their distance
     // from it: no pass, and so no fork and join.
-    if (!edited_ && endKnown_) return !pastHalfSkin(endShift_);
+    if (!edited_ && endKnown_) return !pastAllowance(endShift_);
     const std::size_t n = p_.size();
     if (n < built_.id.size() && !dropRemoved()) return false;
     if (built_.id.size() != n) return false;
@@ -122,7 +122,7 @@ bool Solver::reusePairs() {
         sameKinds = sameKinds && built_.kind[i] == p_.kind[i];
         m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm() - reach2_[i]);
     }
-    if (!same || pastHalfSkin(m2)) return false;
+    if (!same || pastAllowance(m2)) return false;
     if (!sameKinds) adoptKinds();
     return true;
 }
@@ -331,7 +331,7 @@ void Solver::prepareSums() {
 // Steps 1-3 in one parallel region while the pairs hold at r*: two barriers
 // instead of two forks and joins, which cost about twice as much
 // (docs/benchmarks.md). The density needs every pair
-// within r_e at r*: past half the skin, every thread leaves the region, and
+// within r_e at r*: past a particle's allowance, every thread leaves the region, and
 // the search and steps 2-3 run in regions of their own.
 void Solver::step() {
     force_.clear();  // refilled below when asked, so a search after the prediction reorders only this step's viscous part
@@ -343,7 +343,7 @@ void Solver::step() {
     if (prm_.loads.any()) {
         // The load options add passes between steps 2 and 3: each step in a region of its own.
         viscosityAndPredict();
-        searchDue = pastHalfSkin(predictedMoves().sinceSearch);
+        searchDue = pastAllowance(predictedMoves().sinceSearch);
         if (!searchDue) {
             densityAndPressure();
             pressureGradientAndCorrect();
@@ -353,7 +353,7 @@ void Solver::step() {
         {
             viscosityAndPredict();
 #pragma omp barrier
-            const bool due = pastHalfSkin(predictedMoves().sinceSearch);  // the same in every thread
+            const bool due = pastAllowance(predictedMoves().sinceSearch);  // the same in every thread
             if (!due) {
                 // The viscous sum's claims and halos serve the gradient (one
                 // set of halos: in 3D they are as large as the totals), made

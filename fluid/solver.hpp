@@ -151,18 +151,17 @@ public:
 private:
     void buildLists(const SearchState* given = nullptr);
     bool sameParticlesAsSearch() const;
-    // A particle this far from where it was at the search may have a partner
-    // within r_e that the list lacks.
-    // A particle has moved farther than its allowance since the search:
-    // excess is the largest |r - r_search|^2 - h^2 over the particles.
-    static bool pastHalfSkin(double excess) { return excess > 0.0; }
+    // A particle has moved farther than its allowance since the search (it
+    // may have a partner within r_e that the list lacks): excess is the
+    // largest |r - r_search|^2 - h^2 over the particles.
+    static bool pastAllowance(double excess) { return excess > 0.0; }
     void setReach();
     bool reusePairs();
     bool dropRemoved();
     void adoptKinds();
     struct Moves {
         double step;         // largest |dt u*| of this prediction
-        double sinceSearch;  // largest |r - r_search|^2 - h^2 (pastHalfSkin)
+        double sinceSearch;  // largest |r - r_search|^2 - h^2 (pastAllowance)
     };
     void prepareSums();
     void viscosityAndPredict();
