@@ -86,7 +86,14 @@ void Solver::buildLists(const SearchState* given) {
     } else {
         setReach();
     }
-    buildPairs(cells_, p_.pos, needs_, re_, reach_, pl_);
+    // One skin for all: the radius r_e (1 + skin) itself, not r_e + h + h,
+    // which may differ from it in the last bit.
+    if (prm_.minSkin < prm_.skin) {
+        buildPairs(cells_, p_.pos, needs_, re_, reach_, pl_);
+    } else {
+        if (noReach_.size() != n) noReach_.assign(n, 0.0);  // zeros stay zeros
+        buildPairs(cells_, p_.pos, needs_, grid_.cell, noReach_, pl_);
+    }
     ++rebuilds_;
 }
 

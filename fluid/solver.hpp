@@ -220,6 +220,7 @@ private:
     bool endKnown_ = false;
     double lastSpeed_ = 0.0;  // largest |u*| of the last prediction
     std::vector<double> reach_, reach2_;  // per particle: its allowance h and h^2
+    std::vector<double> noReach_;         // zeros, for one skin for all
     std::vector<Vec> pairSum_;  // per-particle sums of the pair terms of the current operator
     std::vector<Vec> delta_;    // stability aids' velocity or position changes
     std::vector<Vec> force_;
