@@ -21,7 +21,7 @@ void writeCheckpoint(const std::string& dir, const Checkpoint& c) {
     if (s.search.positions.size() == p.size()) h5::writeField(f, "search_position", s.search.positions);
     if (s.search.needs.size() == p.size()) h5::writeField(f, "search_needs", s.search.needs);
     if (s.search.reach.size() == p.size()) h5::writeField(f, "search_reach", s.search.reach);
-    h5::writeField(f, "search_speed", std::vector<double>{s.search.speed});
+    h5::writeField(f, "search_last_move", std::vector<double>{s.search.lastMove});
     h5::attrDoubles(f, "time", {s.time});
     nlohmann::json head = c.run;
     head.update(stateToJson(s));
@@ -49,10 +49,10 @@ Checkpoint readCheckpoint(const std::string& dir) {
         if (H5Lexists(f, "search_position", H5P_DEFAULT) > 0) h5::readField(f, "search_position", s.search.positions);
         if (H5Lexists(f, "search_needs", H5P_DEFAULT) > 0) h5::readField(f, "search_needs", s.search.needs);
         if (H5Lexists(f, "search_reach", H5P_DEFAULT) > 0) h5::readField(f, "search_reach", s.search.reach);
-        if (H5Lexists(f, "search_speed", H5P_DEFAULT) > 0) {
+        if (H5Lexists(f, "search_last_move", H5P_DEFAULT) > 0) {
             std::vector<double> v;
-            h5::readField(f, "search_speed", v);
-            if (v.size() == 1) s.search.speed = v[0];
+            h5::readField(f, "search_last_move", v);
+            if (v.size() == 1) s.search.lastMove = v[0];
         }
         std::vector<std::uint8_t> bytes;
         h5::readField(f, "state_cbor", bytes);

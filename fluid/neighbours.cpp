@@ -251,7 +251,8 @@ void joinRows(PairList& out, std::vector<std::uint32_t>& index, std::size_t from
 void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
                 double radius, const std::vector<double>& reach, PairList& out) {
     const std::size_t n = pos.size();
-    const double* h = reach.data();
+    const double r2 = radius * radius;
+    const double* h = reach.empty() ? nullptr : reach.data();
     out.offset.resize(n + 1);
     out.offset[0] = 0;
     const int maxThreads = threadCount();
@@ -285,7 +286,7 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
             const Vec pi = pos[i];
             const auto ui = static_cast<std::uint32_t>(i);
             const bool needI = needs[i] != 0;
-            const double ri = radius + h[i];
+            const double ri = h ? radius + h[i] : radius;
             forEachRunAhead(cells, ui, cells.coord[i], needI ? nullptr : wanted.data(), [&](std::uint32_t first, std::uint32_t last) {
                 if (last <= first) return;
                 // Room for every candidate, then a branch-free append: a hit
@@ -294,10 +295,17 @@ void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::v
                 // buffer as large as the list unused (memory per particle).
                 if (buf.size() < used + (last - first)) buf.resize((used + (last - first)) * 5 / 4 + 64);
                 std::uint32_t* dst = buf.data();
-                for (std::uint32_t j = first; j < last; ++j) {
-                    dst[used] = j;
-                    const double rij = ri + h[j];
-                    used += static_cast<std::size_t>((needI | (needs[j] != 0)) & ((pos[j] - pi).squaredNorm() < rij * rij));
+                if (h) {
+                    for (std::uint32_t j = first; j < last; ++j) {
+                        dst[used] = j;
+                        const double rij = ri + h[j];
+                        used += static_cast<std::size_t>((needI | (needs[j] != 0)) & ((pos[j] - pi).squaredNorm() < rij * rij));
+                    }
+                } else {
+                    for (std::uint32_t j = first; j < last; ++j) {
+                        dst[used] = j;
+                        used += static_cast<std::size_t>((needI | (needs[j] != 0)) & ((pos[j] - pi).squaredNorm() < r2));
+                    }
                 }
             });
             out.offset[i + 1] = static_cast<std::uint32_t>(used - before);

@@ -69,6 +69,8 @@ struct PairList {
 // Needs the particles in the order cells.sorted gives (permuted after build):
 // the partners of i are then the particles after i in its own cell and in the
 // cells after it, and the search looks only there.
+// With reach (one entry per particle), the pair {i, j} is kept when closer
+// than radius + reach[i] + reach[j]; empty, when closer than radius.
 void buildPairs(const CellList& cells, const std::vector<Vec>& pos, const std::vector<std::uint8_t>& needs,
                 double radius, const std::vector<double>& reach, PairList& out);
 

@@ -79,21 +79,16 @@ void Solver::buildLists(const SearchState* given) {
             built_.kind[i] = k;
         }
     }
-    if (given && given->reach.size() == p_.size()) {
+    if (given && given->reach.size() == p_.size())
         reach_ = given->reach;
-        reach2_.resize(reach_.size());
-        std::transform(reach_.begin(), reach_.end(), reach2_.begin(), [](double h) { return h * h; });
-    } else {
+    else
         setReach();
-    }
     // One skin for all: the radius r_e (1 + skin) itself, not r_e + h + h,
     // which may differ from it in the last bit.
-    if (prm_.minSkin < prm_.skin) {
+    if (prm_.minSkin < prm_.skin)
         buildPairs(cells_, p_.pos, needs_, re_, reach_, pl_);
-    } else {
-        if (noReach_.size() != n) noReach_.assign(n, 0.0);  // zeros stay zeros
-        buildPairs(cells_, p_.pos, needs_, grid_.cell, noReach_, pl_);
-    }
+    else
+        buildPairs(cells_, p_.pos, needs_, grid_.cell, {}, pl_);
     ++rebuilds_;
 }
 
@@ -117,7 +112,7 @@ bool Solver::reusePairs() {
     // Unless someone else has had the particles, they are those of the search
     // in the same roles, and the correction has measured their distance
     // from it: no pass, and so no fork and join.
-    if (!edited_ && endKnown_) return !pastAllowance(endShift_);
+    if (!edited_ && endExcess_) return !pastAllowance(*endExcess_);
     const std::size_t n = p_.size();
     if (n < built_.id.size() && !dropRemoved()) return false;
     if (built_.id.size() != n) return false;
@@ -127,7 +122,7 @@ bool Solver::reusePairs() {
     for (std::size_t i = 0; i < n; ++i) {
         same = same && built_.id[i] == p_.id[i] && sameRole(built_.kind[i], p_.kind[i]);
         sameKinds = sameKinds && built_.kind[i] == p_.kind[i];
-        m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm() - reach2_[i]);
+        m2 = std::max(m2, (p_.pos[i] - built_.pos[i]).squaredNorm() - reach_[i] * reach_[i]);
     }
     if (!same || pastAllowance(m2)) return false;
     if (!sameKinds) adoptKinds();
@@ -167,9 +162,8 @@ bool Solver::dropRemoved() {
             for (std::size_t k = first; k < old; ++k)
                 if (newIndex_[k] != kGone) field[newIndex_[k]] = field[k];
         },
-        built_.pos, built_.id, built_.kind, needs_, fluid_, reach_, reach2_);
+        built_.pos, built_.id, built_.kind, needs_, fluid_, reach_);
     reach_.resize(n);
-    reach2_.resize(n);
     built_.pos.resize(n);
     built_.id.resize(n);
     built_.kind.resize(n);
@@ -185,26 +179,23 @@ bool Solver::dropRemoved() {
 void Solver::setReach() {
     const std::size_t n = p_.size();
     reach_.resize(n);
-    reach2_.resize(n);
     const double hMax = 0.5 * prm_.skin * re_, hMin = 0.5 * prm_.minSkin * re_;
-    const double per = lastSpeed_ > 0.0 ? prm_.skinLead * hMax / lastSpeed_ : 0.0;
+    const double fastest = lastMaxMove_ / prm_.dt;
+    const double per = fastest > 0.0 ? prm_.skinLead * hMax / fastest : 0.0;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double h = prm_.minSkin < prm_.skin ? std::clamp(per * p_.vel[i].norm(), hMin, hMax) : hMax;
-        reach_[i] = h;
-        reach2_[i] = h * h;
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        reach_[i] = prm_.minSkin < prm_.skin ? std::clamp(per * p_.vel[i].norm(), hMin, hMax) : hMax;
 }
 
 Solver::SearchState Solver::searchState() const {
     SearchState s;
-    s.speed = lastSpeed_;
+    s.lastMove = lastMaxMove_;
     if (sameParticlesAsSearch()) s.positions = built_.pos, s.needs = needs_, s.reach = reach_;
     return s;
 }
 
 void Solver::resumePairs(const SearchState& search) {
-    lastSpeed_ = search.speed;
+    lastMaxMove_ = search.lastMove;
     if (search.positions.size() != p_.size()) return;  // none saved, or another particle set: the next step searches
     // The particles are still in the cell order of those positions, so the
     // search permutes nothing and finds the pairs that the run had. The needs
@@ -239,7 +230,7 @@ void Solver::viscosityAndPredict() {
             p_.pos[i] += dt * p_.vel[i];
             m.speed2 = std::max(m.speed2, p_.vel[i].squaredNorm());
         }
-        m.shift2 = std::max(m.shift2, (p_.pos[i] - built_.pos[i]).squaredNorm() - reach2_[i]);
+        m.shift2 = std::max(m.shift2, (p_.pos[i] - built_.pos[i]).squaredNorm() - reach_[i] * reach_[i]);
     };
     if (nu > 0.0) {
         const double mass = prm_.density * res_.volume;
@@ -311,7 +302,7 @@ void Solver::pressureGradientAndCorrect() {
         }
         // Stored only when larger: a store every row would chain each row's
         // load to the last one's store.
-        const double d2 = (p_.pos[i] - built_.pos[i]).squaredNorm() - reach2_[i];
+        const double d2 = (p_.pos[i] - built_.pos[i]).squaredNorm() - reach_[i] * reach_[i];
         double& m = endMax_[static_cast<std::size_t>(thread)].shift2;
         if (d2 > m) m = d2;
     };
@@ -376,7 +367,6 @@ void Solver::step() {
         }
     }
     lastMaxMove_ = predictedMoves().step;
-    lastSpeed_ = lastMaxMove_ / prm_.dt;
     if (searchDue) {
         buildLists();
         densityAndPressure();
@@ -384,11 +374,10 @@ void Solver::step() {
     }
     double m2 = -kHuge;
     for (const MoveMax& m : endMax_) m2 = std::max(m2, m.shift2);
-    endShift_ = m2;
-    endKnown_ = true;
+    endExcess_ = m2;
     if (prm_.aids.collision) collide();
     if (prm_.aids.shifting) shift();
-    if (prm_.aids.collision || prm_.aids.shifting) endKnown_ = false;
+    if (prm_.aids.collision || prm_.aids.shifting) endExcess_.reset();
     edited_ = false;
     time_ += prm_.dt;
     ++steps_;

@@ -143,7 +143,7 @@ public:
         std::vector<Vec> positions;
         std::vector<std::uint8_t> needs;  // which particles got rows
         std::vector<double> reach;        // their allowances (m)
-        double speed = 0.0;               // the largest |u*| of the last step: the next search's allowances follow it
+        double lastMove = 0.0;            // the last step's largest |dt u*|: the next search's allowances follow it
     };
     SearchState searchState() const;
     void resumePairs(const SearchState& search);
@@ -214,13 +214,10 @@ private:
     std::vector<MoveMax> endMax_;  // the correction's: only shift2
     // Whether the particles were handed out for changes since the last
     // step, and how far, at its end, they were past their allowances
-    // (endKnown_ false: not known, the stability aids moved them after).
+    // (pastAllowance; none: not known, the stability aids moved them after).
     bool edited_ = true;
-    double endShift_ = 0.0;
-    bool endKnown_ = false;
-    double lastSpeed_ = 0.0;  // largest |u*| of the last prediction
-    std::vector<double> reach_, reach2_;  // per particle: its allowance h and h^2
-    std::vector<double> noReach_;         // zeros, for one skin for all
+    std::optional<double> endExcess_;
+    std::vector<double> reach_;           // per particle: its allowance h (m)
     std::vector<Vec> pairSum_;  // per-particle sums of the pair terms of the current operator
     std::vector<Vec> delta_;    // stability aids' velocity or position changes
     std::vector<Vec> force_;

@@ -40,7 +40,7 @@ Lattice makeLattice(double d, double re, int m) {
     for (std::size_t k = 0; k < L.pos.size(); ++k)
         if (L.pos[k].norm() < 1e-3 * d) L.centre = k;
     L.all.assign(L.pos.size(), 1);
-    buildPairs(cl, L.pos, L.all, re, std::vector<double>(L.pos.size(), 0.0), L.pl);
+    buildPairs(cl, L.pos, L.all, re, {}, L.pl);
     return L;
 }
 // A pair term that reads the particles' positions (which a finish may move):

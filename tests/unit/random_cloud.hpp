@@ -53,7 +53,7 @@ inline PairList search(Cloud& c, double radius, bool sort = true) {
         for (std::size_t k = 0; k < cl.sorted.size(); ++k) EXPECT_EQ(cl.sorted[k], k) << "not in cell order";
     }
     PairList pl;
-    buildPairs(cl, c.pos, c.needs, radius, std::vector<double>(c.pos.size(), 0.0), pl);
+    buildPairs(cl, c.pos, c.needs, radius, {}, pl);
     return pl;
 }
 }  // namespace cloud_test
